@@ -1,0 +1,269 @@
+//! The ideal one-way clutch: the λ → ∞ limit of the penalty model.
+//!
+//! The masses move freely while du2/dt > du1/dt. When the velocities meet with mass 1 catching
+//! up, they lock and move as one body of mass 1 + μ; they stay locked while the contact force
+//! that mass 1 exerts on mass 2, N = μ·d²u/dt² + h2·du/dt − f2, stays ≥ 0, and separate where it
+//! would turn negative. Each mode is integrated by the same Newmark average-acceleration rule;
+//! the switching instants are located inside the step by regula falsi on substeps, so the time
+//! grid stays a whole number of steps per period and the scheme keeps second order.
+
+use crate::error::Error;
+use crate::model::Params;
+use crate::newmark::Integrals;
+use crate::settings::{check_omega, Settings};
+use crate::steady::Periodic;
+
+/// The clutch model's state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClutchState {
+    /// Time t.
+    pub t: f64,
+    /// Displacement of mass 1.
+    pub u1: f64,
+    /// Displacement of mass 2.
+    pub u2: f64,
+    /// Velocity of mass 1.
+    pub v1: f64,
+    /// Velocity of mass 2 (equal to v1 while locked).
+    pub v2: f64,
+    /// Acceleration of mass 1.
+    pub a1: f64,
+    /// Acceleration of mass 2 (equal to a1 while locked).
+    pub a2: f64,
+    /// Whether the masses are locked together.
+    pub locked: bool,
+}
+
+/// The clutch integrator for one parameter set, frequency and step.
+#[derive(Debug, Clone)]
+pub struct Clutch {
+    params: Params,
+    omega: f64,
+    dt: f64,
+    steps: u64,
+}
+
+/// Most switching events handled inside one step; past that the step ends in its current mode
+/// (only a grazing contact could ask for more).
+const MAX_EVENTS_PER_STEP: usize = 8;
+
+impl Clutch {
+    /// Validates the input and builds the integrator for one ω.
+    pub fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
+        params.validate()?;
+        check_omega(omega)?;
+        settings.validate()?;
+        let steps = settings.steps_per_period(params, omega)?;
+        let dt = 2.0 * std::f64::consts::PI / omega / steps as f64;
+        Ok(Self {
+            params: *params,
+            omega,
+            dt,
+            steps,
+        })
+    }
+
+    /// The time step.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The state at time `t` from displacements and velocities. Where mass 1 is faster the
+    /// clutch engages at once as a perfectly plastic contact that conserves momentum.
+    pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> ClutchState {
+        let mu = self.params.mu;
+        let mut s = ClutchState {
+            t,
+            u1,
+            u2,
+            v1,
+            v2,
+            a1: 0.0,
+            a2: 0.0,
+            locked: false,
+        };
+        if v1 > v2 {
+            let v = (v1 + mu * v2) / (1.0 + mu);
+            (s.v1, s.v2, s.locked) = (v, v, true);
+        }
+        self.set_accelerations(&mut s);
+        if s.locked && self.contact_force(&s) < 0.0 {
+            s.locked = false;
+            self.set_accelerations(&mut s);
+        }
+        s
+    }
+
+    /// Sets the accelerations from the equations of motion of the current mode.
+    fn set_accelerations(&self, s: &mut ClutchState) {
+        let p = &self.params;
+        let drive = p.a * (self.omega * s.t).sin() - p.h1 * s.v1 - p.n1 * p.n1 * s.u1;
+        if s.locked {
+            let a = (drive + p.f2 - p.h2 * s.v2) / (1.0 + p.mu);
+            (s.a1, s.a2) = (a, a);
+        } else {
+            s.a1 = drive;
+            s.a2 = (p.f2 - p.h2 * s.v2) / p.mu;
+        }
+    }
+
+    /// The force mass 1 exerts on mass 2 while locked.
+    fn contact_force(&self, s: &ClutchState) -> f64 {
+        self.params.mu * s.a2 + self.params.h2 * s.v2 - self.params.f2
+    }
+
+    /// The switching function of the current mode: it turns positive when the mode must change.
+    fn switching(&self, s: &ClutchState) -> f64 {
+        if s.locked {
+            -self.contact_force(s)
+        } else {
+            s.v1 - s.v2
+        }
+    }
+
+    /// One Newmark average-acceleration substep of size `h` in the current mode.
+    pub fn substep(&self, from: &ClutchState, h: f64) -> ClutchState {
+        let p = &self.params;
+        let (hd, q, k) = (0.5 * h, 0.25 * h * h, p.n1 * p.n1);
+        let t = from.t + h;
+        let load = p.a * (self.omega * t).sin();
+        let u1p = from.u1 + h * from.v1 + q * from.a1;
+        let u2p = from.u2 + h * from.v2 + q * from.a2;
+        let v1p = from.v1 + hd * from.a1;
+        let v2p = from.v2 + hd * from.a2;
+        let (a1, a2) = if from.locked {
+            let a = (load + p.f2 - (p.h1 + p.h2) * v1p - k * u1p)
+                / (1.0 + p.mu + hd * (p.h1 + p.h2) + q * k);
+            (a, a)
+        } else {
+            let a1 = (load - p.h1 * v1p - k * u1p) / (1.0 + hd * p.h1 + q * k);
+            let a2 = (p.f2 - p.h2 * v2p) / (p.mu + hd * p.h2);
+            (a1, a2)
+        };
+        ClutchState {
+            t,
+            u1: u1p + q * a1,
+            u2: u2p + q * a2,
+            v1: v1p + hd * a1,
+            v2: v2p + hd * a2,
+            a1,
+            a2,
+            locked: from.locked,
+        }
+    }
+
+    /// Advances one step of dt, locating and crossing every switch inside it.
+    pub fn step(&self, state: &mut ClutchState, sums: &mut Integrals) {
+        let t_end = state.t + self.dt;
+        let mut h = self.dt;
+        for event in 0..=MAX_EVENTS_PER_STEP {
+            let trial = self.substep(state, h);
+            let g0 = self.switching(state);
+            if event == MAX_EVENTS_PER_STEP || self.switching(&trial) <= 0.0 || g0 > 0.0 {
+                self.add_piece(sums, state, &trial, h);
+                *state = trial;
+                break;
+            }
+            let theta = self.locate(state, h, g0, self.switching(&trial));
+            let mut mid = self.substep(state, theta * h);
+            self.add_piece(sums, state, &mid, theta * h);
+            mid.locked = !mid.locked;
+            if mid.locked {
+                mid.v2 = mid.v1;
+            }
+            self.set_accelerations(&mut mid);
+            *state = mid;
+            h *= 1.0 - theta;
+        }
+        state.t = t_end;
+    }
+
+    /// Finds θ in (0, 1] where the switching function of a substep θ·h crosses zero
+    /// (regula falsi, Illinois variant), `g0 ≤ 0 < g1` at the ends.
+    fn locate(&self, from: &ClutchState, h: f64, g0: f64, g1: f64) -> f64 {
+        let (mut lo, mut hi, mut g_lo, mut g_hi) = (0.0_f64, 1.0_f64, g0, g1);
+        let mut side = 0i8;
+        for _ in 0..60 {
+            let mut theta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+            if !(theta > lo && theta < hi) {
+                theta = 0.5 * (lo + hi);
+            }
+            let g = self.switching(&self.substep(from, theta * h));
+            if g <= 0.0 {
+                (lo, g_lo) = (theta, g);
+                if side == -1 {
+                    g_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                (hi, g_hi) = (theta, g);
+                if side == 1 {
+                    g_lo *= 0.5;
+                }
+                side = 1;
+            }
+            if hi - lo < 1e-13 {
+                break;
+            }
+        }
+        // The upper end is past the crossing, so the mode change is certain to be due there.
+        hi
+    }
+
+    fn add_piece(&self, sums: &mut Integrals, a: &ClutchState, b: &ClutchState, h: f64) {
+        let (sa, sb) = ((self.omega * a.t).sin(), (self.omega * b.t).sin());
+        let half = 0.5 * h;
+        sums.v1_sin += half * (a.v1 * sa + b.v1 * sb);
+        sums.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);
+        sums.v2_sq += half * (a.v2 * a.v2 + b.v2 * b.v2);
+        if a.locked {
+            sums.engaged_time += h;
+        }
+    }
+}
+
+impl Periodic for Clutch {
+    type State = ClutchState;
+
+    fn steps_per_period(&self) -> u64 {
+        self.steps
+    }
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    fn chatter_bound(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    fn initial(&self) -> ClutchState {
+        let i = self.params.initial;
+        self.start(0.0, i.u1, i.u2, i.v1, i.v2)
+    }
+
+    fn period(
+        &self,
+        state: &mut ClutchState,
+        sums: &mut Integrals,
+        _runs: Option<&mut Vec<(bool, u64)>>,
+    ) {
+        let t_end = state.t + 2.0 * std::f64::consts::PI / self.omega;
+        for _ in 0..self.steps {
+            self.step(state, sums);
+        }
+        state.t = t_end;
+    }
+
+    fn periodic_part(&self, s: &ClutchState) -> [f64; 3] {
+        [s.u1, s.v1, s.v2]
+    }
+
+    fn u2(&self, s: &ClutchState) -> f64 {
+        s.u2
+    }
+
+    fn jump(&self, _before: &ClutchState, _after: &mut ClutchState, _runs: &[(bool, u64)]) -> bool {
+        false
+    }
+}

@@ -1,0 +1,58 @@
+//! Errors of the engine, each carrying the numbers that explain it.
+
+use thiserror::Error;
+
+/// Why a computation was refused. Every entry point validates its input before it integrates,
+/// so bad input ends here and never in a panic or an endless loop.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// A value that must be a finite number is NaN or infinite.
+    #[error("{name} must be a finite number, got {value}")]
+    NotFinite {
+        /// The parameter's name, as in the paper.
+        name: &'static str,
+        /// The value received.
+        value: f64,
+    },
+    /// A value lies outside the range the model is defined on.
+    #[error("{name} must be {} {min}, got {value}", if *strict { ">" } else { "≥" })]
+    OutOfRange {
+        /// The parameter's name, as in the paper.
+        name: &'static str,
+        /// The value received.
+        value: f64,
+        /// The bound it must respect.
+        min: f64,
+        /// Whether the bound itself is excluded.
+        strict: bool,
+    },
+    /// A value lies above the largest the engine accepts.
+    #[error("{name} must be at most {max}, got {value}")]
+    TooLarge {
+        /// The parameter's name.
+        name: &'static str,
+        /// The value received.
+        value: f64,
+        /// The largest value accepted.
+        max: f64,
+    },
+    /// The request needs more integration steps than the budget allows.
+    #[error(
+        "the request needs about {needed} integration steps, over the budget of {budget}; \
+         use a larger time step, fewer periods or fewer ω points"
+    )]
+    StepBudget {
+        /// Steps the request would take (an estimate where the run was not started).
+        needed: f64,
+        /// The budget in force.
+        budget: u64,
+    },
+    /// A sweep's range is empty or reversed.
+    #[error("the ω range must satisfy 0 < omega_min ≤ omega_max, got {min} … {max}")]
+    BadRange {
+        /// Lower end of the range.
+        min: f64,
+        /// Upper end of the range.
+        max: f64,
+    },
+}

@@ -1,0 +1,351 @@
+//! Newmark's constant-average-acceleration method (β = 1/4, γ = 1/2) for the penalty model.
+//!
+//! One step from tₙ to tₙ₊₁ = tₙ + dt solves
+//! `(M + dt/2·Cₛ + dt²/4·K) aₙ₊₁ = Fₙ₊₁ − Cₛ v* − K u*`, with the predictors
+//! `u* = uₙ + dt vₙ + dt²/4 aₙ` and `v* = vₙ + dt/2 aₙ`, then `uₙ₊₁ = u* + dt²/4 aₙ₊₁` and
+//! `vₙ₊₁ = v* + dt/2 aₙ₊₁`. Here `Cₛ = C + s·Ĉ`.
+//!
+//! **Switch rule.** `s = 1` (coupling engaged) for the whole step exactly when
+//! du1/dt > du2/dt at the *start* of the step, tₙ: the paper's reading of eq. (6) for a
+//! fixed-step scheme. The rule makes the discrete scheme an affine map within each mode, which
+//! the steady-state solver exploits (see [`crate::steady`]).
+//!
+//! Both modes' system matrices are inverted once, when the stepper is built; the load
+//! a·sin ωt is advanced by a rotation recurrence, so the step loop calls no `sin` and allocates
+//! nothing.
+
+use nalgebra::{Matrix2, SMatrix};
+
+use crate::model::Params;
+
+/// The dynamic state of the scheme: time, displacements, velocities and accelerations, and the
+/// phase of the load as (sin ωt, cos ωt).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// Time t.
+    pub t: f64,
+    /// Displacement of mass 1.
+    pub u1: f64,
+    /// Displacement of mass 2.
+    pub u2: f64,
+    /// Velocity of mass 1.
+    pub v1: f64,
+    /// Velocity of mass 2.
+    pub v2: f64,
+    /// Acceleration of mass 1.
+    pub a1: f64,
+    /// Acceleration of mass 2.
+    pub a2: f64,
+    /// sin ωt, carried by recurrence.
+    pub sin: f64,
+    /// cos ωt, carried by recurrence.
+    pub cos: f64,
+}
+
+/// Per-mode coefficients of one step: the damping entries and the inverse system matrix.
+#[derive(Debug, Clone, Copy)]
+struct Mode {
+    c11: f64,
+    c12: f64,
+    c22: f64,
+    i11: f64,
+    i12: f64,
+    i21: f64,
+    i22: f64,
+}
+
+/// Sums, over the steps taken, of the trapezoidal-rule integrals the characteristics need.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Integrals {
+    /// ∫ du1/dt · sin ωt dt.
+    pub v1_sin: f64,
+    /// ∫ (du1/dt)² dt.
+    pub v1_sq: f64,
+    /// ∫ (du2/dt)² dt.
+    pub v2_sq: f64,
+    /// ∫ s·(du1/dt − du2/dt)² dt, s the coupling switch.
+    pub w_sq_engaged: f64,
+    /// Time spent with the coupling engaged.
+    pub engaged_time: f64,
+}
+
+impl Integrals {
+    /// Adds the trapezoidal rule over one step (or substep) from `a` to `b`; `half` is half its
+    /// length, `engaged` its mode.
+    #[inline(always)]
+    pub fn add_piece(&mut self, a: &State, b: &State, half: f64, engaged: bool) {
+        self.v1_sin += half * (a.v1 * a.sin + b.v1 * b.sin);
+        self.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);
+        self.v2_sq += half * (a.v2 * a.v2 + b.v2 * b.v2);
+        if engaged {
+            let (wa, wb) = (a.v1 - a.v2, b.v1 - b.v2);
+            self.w_sq_engaged += half * (wa * wa + wb * wb);
+            self.engaged_time += 2.0 * half;
+        }
+    }
+}
+
+/// The step matrix of one mode on the state (u1, v1, a1, v2, a2), without the load.
+pub type StepMatrix = SMatrix<f64, 5, 5>;
+
+/// A fixed-step Newmark integrator for one parameter set, frequency and step.
+#[derive(Debug, Clone)]
+pub struct Stepper {
+    /// The time step.
+    pub dt: f64,
+    /// The excitation frequency ω.
+    pub omega: f64,
+    half_dt: f64,
+    quarter_dt2: f64,
+    k11: f64,
+    mu: f64,
+    amplitude: f64,
+    f2: f64,
+    rot_sin: f64,
+    rot_cos: f64,
+    modes: [Mode; 2],
+}
+
+impl Stepper {
+    /// Builds the stepper, inverting M + dt/2·Cₛ + dt²/4·K for both modes once.
+    ///
+    /// The caller validates `params`, `omega` and `dt` first; with valid input both system
+    /// matrices are positive definite (their determinant is at least μ) and so invertible.
+    pub fn new(params: &Params, omega: f64, dt: f64) -> Self {
+        let (m, c, k, c_hat) = (
+            params.mass(),
+            params.damping(),
+            params.stiffness(),
+            params.coupling(),
+        );
+        let mode = |cs: Matrix2<f64>| {
+            let system = m + cs * (dt / 2.0) + k * (dt * dt / 4.0);
+            let inv = system.try_inverse().unwrap_or_else(Matrix2::zeros);
+            Mode {
+                c11: cs[(0, 0)],
+                c12: cs[(0, 1)],
+                c22: cs[(1, 1)],
+                i11: inv[(0, 0)],
+                i12: inv[(0, 1)],
+                i21: inv[(1, 0)],
+                i22: inv[(1, 1)],
+            }
+        };
+        Self {
+            dt,
+            omega,
+            half_dt: dt / 2.0,
+            quarter_dt2: dt * dt / 4.0,
+            k11: k[(0, 0)],
+            mu: params.mu,
+            amplitude: params.a,
+            f2: params.f2,
+            rot_sin: (omega * dt).sin(),
+            rot_cos: (omega * dt).cos(),
+            modes: [mode(c), mode(c + c_hat)],
+        }
+    }
+
+    /// The state at time `t` with the given displacements and velocities, its accelerations
+    /// taken from the equations of motion with the coupling as the switch rule sets it there.
+    pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> State {
+        let (sin, cos) = (self.omega * t).sin_cos();
+        let cs = &self.modes[usize::from(v1 > v2)];
+        // M a = F − Cₛ v − K u with M = diag(1, μ).
+        let f1 = self.amplitude * sin - cs.c11 * v1 - cs.c12 * v2 - self.k11 * u1;
+        let f2 = self.f2 - cs.c12 * v1 - cs.c22 * v2;
+        State {
+            t,
+            u1,
+            u2,
+            v1,
+            v2,
+            a1: f1,
+            a2: f2 / self.mu,
+            sin,
+            cos,
+        }
+    }
+
+    /// Advances `state` by one step and returns whether the coupling was engaged in it.
+    #[inline(always)]
+    pub fn step(&self, state: &mut State) -> bool {
+        let engaged = state.v1 > state.v2;
+        let m = &self.modes[usize::from(engaged)];
+        let (dt, hd, q) = (self.dt, self.half_dt, self.quarter_dt2);
+        let u1p = state.u1 + dt * state.v1 + q * state.a1;
+        let u2p = state.u2 + dt * state.v2 + q * state.a2;
+        let v1p = state.v1 + hd * state.a1;
+        let v2p = state.v2 + hd * state.a2;
+        let sin = state.sin * self.rot_cos + state.cos * self.rot_sin;
+        let cos = state.cos * self.rot_cos - state.sin * self.rot_sin;
+        let r1 = self.amplitude * sin - m.c11 * v1p - m.c12 * v2p - self.k11 * u1p;
+        let r2 = self.f2 - m.c12 * v1p - m.c22 * v2p;
+        let a1 = m.i11 * r1 + m.i12 * r2;
+        let a2 = m.i21 * r1 + m.i22 * r2;
+        state.u1 = u1p + q * a1;
+        state.u2 = u2p + q * a2;
+        state.v1 = v1p + hd * a1;
+        state.v2 = v2p + hd * a2;
+        state.a1 = a1;
+        state.a2 = a2;
+        state.sin = sin;
+        state.cos = cos;
+        state.t += dt;
+        engaged
+    }
+
+    /// Takes `steps` steps, adding the trapezoidal-rule integrals of each step to `sums`.
+    ///
+    /// With `LOCATED`, a step across which du1/dt − du2/dt changes sign against its mode is
+    /// split at the instant the relative velocity vanishes (found by regula falsi on Newmark
+    /// substeps), and the rest of the step is taken in the other mode. The coupling force
+    /// λ(du1/dt − du2/dt) is zero at that instant, so the accelerations stay consistent.
+    ///
+    /// Calls `mode_run(engaged, length)` once per run of consecutive steps that start in the
+    /// same mode, so that the steady-state solver can build the period map's Jacobian.
+    #[inline]
+    pub fn advance<const LOCATED: bool>(
+        &self,
+        state: &mut State,
+        steps: u64,
+        sums: &mut Integrals,
+        mut mode_run: impl FnMut(bool, u64),
+    ) {
+        let hd = self.half_dt;
+        let mut run_mode = state.v1 > state.v2;
+        let mut run_len = 0u64;
+        let mut acc = *sums;
+        for _ in 0..steps {
+            let before = *state;
+            let engaged = self.step(state);
+            if LOCATED && (state.v1 > state.v2) != engaged {
+                self.split_step(&before, state, engaged, &mut acc);
+            } else {
+                acc.add_piece(&before, state, hd, engaged);
+            }
+            if engaged != run_mode {
+                mode_run(run_mode, run_len);
+                run_mode = engaged;
+                run_len = 0;
+            }
+            run_len += 1;
+        }
+        if run_len > 0 {
+            mode_run(run_mode, run_len);
+        }
+        *sums = acc;
+    }
+
+    /// Redoes the step from `before` as two substeps split where the relative velocity
+    /// vanishes, the first in mode `engaged`, the second in the other; `after` holds the plain
+    /// step on entry (its load phase is kept, so the time grid stays exact) and the split
+    /// result on return.
+    #[cold]
+    fn split_step(&self, before: &State, after: &mut State, engaged: bool, acc: &mut Integrals) {
+        let w = |s: &State| s.v1 - s.v2;
+        // Regula falsi with the Illinois modification on θ ∈ [0, 1]: g(θ) is the relative
+        // velocity after a substep of θ·dt; g(0) and g(1) lie on opposite sides of zero.
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        let (mut g_lo, mut g_hi) = (w(before), w(after));
+        let mut theta = 0.5;
+        let mut side = 0i8;
+        for _ in 0..60 {
+            theta = if g_hi != g_lo {
+                (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+            } else {
+                0.5 * (lo + hi)
+            };
+            if !(lo..=hi).contains(&theta) {
+                theta = 0.5 * (lo + hi);
+            }
+            let g = w(&self.substep(before, theta * self.dt, engaged));
+            if (g > 0.0) == engaged {
+                lo = theta;
+                g_lo = g;
+                if side == -1 {
+                    g_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = theta;
+                g_hi = g;
+                if side == 1 {
+                    g_lo *= 0.5;
+                }
+                side = 1;
+            }
+            if hi - lo < 1e-13 || g == 0.0 {
+                break;
+            }
+        }
+        let mid = self.substep(before, theta * self.dt, engaged);
+        let mut end = self.substep(&mid, (1.0 - theta) * self.dt, !engaged);
+        end.t = after.t;
+        end.sin = after.sin;
+        end.cos = after.cos;
+        acc.add_piece(before, &mid, 0.5 * theta * self.dt, engaged);
+        acc.add_piece(&mid, &end, 0.5 * (1.0 - theta) * self.dt, !engaged);
+        *after = end;
+    }
+
+    /// One Newmark step of arbitrary size `h` in the given mode, its system matrix inverted on
+    /// the spot: used only to split the few steps in which the coupling switches.
+    pub fn substep(&self, from: &State, h: f64, engaged: bool) -> State {
+        let m = &self.modes[usize::from(engaged)];
+        let (hd, q) = (0.5 * h, 0.25 * h * h);
+        let t = from.t + h;
+        let (sin, cos) = (self.omega * t).sin_cos();
+        let u1p = from.u1 + h * from.v1 + q * from.a1;
+        let u2p = from.u2 + h * from.v2 + q * from.a2;
+        let v1p = from.v1 + hd * from.a1;
+        let v2p = from.v2 + hd * from.a2;
+        let r1 = self.amplitude * sin - m.c11 * v1p - m.c12 * v2p - self.k11 * u1p;
+        let r2 = self.f2 - m.c12 * v1p - m.c22 * v2p;
+        let s11 = 1.0 + hd * m.c11 + q * self.k11;
+        let s12 = hd * m.c12;
+        let s22 = self.mu + hd * m.c22;
+        let det = s11 * s22 - s12 * s12;
+        let a1 = (s22 * r1 - s12 * r2) / det;
+        let a2 = (s11 * r2 - s12 * r1) / det;
+        State {
+            t,
+            u1: u1p + q * a1,
+            u2: u2p + q * a2,
+            v1: v1p + hd * a1,
+            v2: v2p + hd * a2,
+            a1,
+            a2,
+            sin,
+            cos,
+        }
+    }
+
+    /// The matrix that maps (u1, v1, a1, v2, a2) before one step in the given mode to the same
+    /// quantities after it, the load left out: the linear part of the affine step.
+    pub fn step_matrix(&self, engaged: bool) -> StepMatrix {
+        let m = &self.modes[usize::from(engaged)];
+        let (dt, hd, q) = (self.dt, self.half_dt, self.quarter_dt2);
+        // Predictors as rows over x = (u1, v1, a1, v2, a2).
+        let u1p = [1.0, dt, q, 0.0, 0.0];
+        let v1p = [0.0, 1.0, hd, 0.0, 0.0];
+        let v2p = [0.0, 0.0, 0.0, 1.0, hd];
+        let mut a1 = [0.0; 5];
+        let mut a2 = [0.0; 5];
+        for j in 0..5 {
+            let r1 = -m.c11 * v1p[j] - m.c12 * v2p[j] - self.k11 * u1p[j];
+            let r2 = -m.c12 * v1p[j] - m.c22 * v2p[j];
+            a1[j] = m.i11 * r1 + m.i12 * r2;
+            a2[j] = m.i21 * r1 + m.i22 * r2;
+        }
+        let mut out = StepMatrix::zeros();
+        for j in 0..5 {
+            out[(0, j)] = u1p[j] + q * a1[j];
+            out[(1, j)] = v1p[j] + hd * a1[j];
+            out[(2, j)] = a1[j];
+            out[(3, j)] = v2p[j] + hd * a2[j];
+            out[(4, j)] = a2[j];
+        }
+        out
+    }
+}

@@ -1,0 +1,141 @@
+//! Numerical settings: model choice, time step, steady-state detection and the step budget.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::model::{check, Params};
+
+/// Which model of the coupling to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// The paper's model: the penalty damper Ĉ while du1/dt > du2/dt.
+    #[default]
+    Penalty,
+    /// The λ → ∞ limit: an ideal one-way clutch that locks the masses together.
+    Clutch,
+}
+
+/// How the fixed-step scheme decides whether the penalty coupling acts during a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SwitchRule {
+    /// From the velocities at the start of the step, then, where du1/dt − du2/dt changes sign
+    /// within the step, the step is split at that instant (second-order accurate; the default).
+    #[default]
+    Located,
+    /// From the velocities at the start of the step only, for the whole step (the paper's
+    /// reading of a fixed-step scheme; the switching instant is then only known to within a
+    /// step, so the error falls irregularly, between first and second order).
+    StepStart,
+}
+
+/// Numerical settings shared by every entry point. `Settings::default()` meets the accuracy
+/// target (1e-4 relative on v̄2, A_v and η) for the paper's parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// The model of the coupling.
+    pub model: Model,
+    /// The switch rule of the penalty model.
+    pub switch_rule: SwitchRule,
+    /// Requested time step; `None` chooses one automatically. Either way a period is divided
+    /// into a whole number of steps, so the step used is at most the one requested.
+    pub dt: Option<f64>,
+    /// A fixed number of periods to integrate, the last one reported (the paper's way); `None`
+    /// detects the steady state instead.
+    pub periods: Option<u32>,
+    /// Steady-state tolerance: the largest relative change of (u1, du1/dt, du2/dt) between
+    /// successive period boundaries accepted as steady.
+    pub tolerance: f64,
+    /// The most periods steady-state detection may integrate before it reports that it did
+    /// not converge.
+    pub max_periods: u32,
+    /// Whether steady-state detection may jump to the fixed point of the period map (Newton's
+    /// method on the discrete, piecewise-affine map) instead of waiting for transients to die.
+    pub accelerate: bool,
+    /// The most integration steps one request may take; larger requests are refused.
+    pub max_steps: u64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            model: Model::Penalty,
+            switch_rule: SwitchRule::Located,
+            dt: None,
+            periods: None,
+            tolerance: 1e-9,
+            max_periods: 5000,
+            accelerate: true,
+            max_steps: 200_000_000,
+        }
+    }
+}
+
+/// Steps per period of the automatic time step, for accuracy: measured errors of v̄2, A_v and
+/// η at the paper's parameters are about 0.35·(ω·dt)² relative, so 800 steps per period keep
+/// them near 2e-5 (see `tests/accuracy.rs`).
+pub const AUTO_STEPS_PER_PERIOD: u64 = 800;
+
+/// Fraction of the chatter bound the automatic time step stays under.
+pub const CHATTER_SAFETY: f64 = 0.5;
+
+/// The largest number of steps per period accepted (about 2³¹).
+const MAX_STEPS_PER_PERIOD: f64 = 2.0e9;
+
+impl Settings {
+    /// Rejects settings that cannot run: non-positive or non-finite dt or tolerance, zero
+    /// periods.
+    pub fn validate(&self) -> Result<(), Error> {
+        if let Some(dt) = self.dt {
+            check("dt", dt, 0.0, true)?;
+        }
+        if self.periods == Some(0) {
+            return Err(Error::OutOfRange {
+                name: "periods",
+                value: 0.0,
+                min: 1.0,
+                strict: false,
+            });
+        }
+        if self.max_periods == 0 {
+            return Err(Error::OutOfRange {
+                name: "max_periods",
+                value: 0.0,
+                min: 1.0,
+                strict: false,
+            });
+        }
+        check("tolerance", self.tolerance, 0.0, true)
+    }
+
+    /// The number of steps a period T = 2π/ω is divided into: from the requested dt, or
+    /// automatically the larger of [`AUTO_STEPS_PER_PERIOD`] and what keeps dt under
+    /// [`CHATTER_SAFETY`] times the chatter bound of the penalty model.
+    pub fn steps_per_period(&self, params: &Params, omega: f64) -> Result<u64, Error> {
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let steps = match self.dt {
+            Some(dt) => (period / dt).ceil(),
+            None => {
+                let bound = match self.model {
+                    Model::Penalty => params.chatter_bound(),
+                    Model::Clutch => f64::INFINITY,
+                };
+                (AUTO_STEPS_PER_PERIOD as f64).max((period / (CHATTER_SAFETY * bound)).ceil())
+            }
+        };
+        if steps.is_nan() || steps > MAX_STEPS_PER_PERIOD {
+            return Err(Error::StepBudget {
+                needed: steps,
+                budget: self.max_steps,
+            });
+        }
+        Ok((steps as u64).max(1))
+    }
+}
+
+/// Checks ω: finite and positive.
+pub(crate) fn check_omega(omega: f64) -> Result<(), Error> {
+    check("omega", omega, 0.0, true)
+}

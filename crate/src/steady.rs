@@ -1,0 +1,297 @@
+//! Steady state: detected by comparing the state at successive period boundaries, optionally
+//! reached sooner by Newton's method on the period map.
+//!
+//! u2 grows without bound, but u1, du1/dt and du2/dt are periodic in steady motion, so the
+//! solver integrates whole periods T = 2π/ω (a whole number of steps each) and stops when those
+//! three change by less than the tolerance, relative to their scale over the period. A fixed
+//! number of periods (the paper's way) is available too.
+//!
+//! **Acceleration.** With the coupling mode fixed, one Newmark step is an affine map of
+//! x = (u1, du1/dt, d²u1/dt², du2/dt, d²u2/dt²), so a period is the affine map
+//! x ↦ Φx + c, Φ the product of the step matrices of its mode runs (powers of two 5×5
+//! matrices, cheap to form). After a period from x₀ to x₁ the fixed point is
+//! x* = x₀ + (I − Φ)⁻¹(x₁ − x₀); the solver jumps there and integrates the next period to
+//! *check*: convergence is still detected, never assumed. The coupling force vanishes where the
+//! mode switches, so the split steps change Φ only slightly and Newton still converges fast.
+//! Should a jump not reduce the change, the solver falls back to plain periods.
+
+use nalgebra::SVector;
+
+use crate::characteristics::Characteristics;
+use crate::error::Error;
+use crate::model::Params;
+use crate::newmark::{Integrals, StepMatrix, Stepper};
+use crate::settings::{check_omega, Settings, SwitchRule};
+
+/// One period integrator: the penalty model or the ideal clutch.
+pub(crate) trait Periodic {
+    /// The integrator's full state.
+    type State: Copy;
+    /// Steps per period.
+    fn steps_per_period(&self) -> u64;
+    /// The time step.
+    fn dt(&self) -> f64;
+    /// The chatter bound reported with the results.
+    fn chatter_bound(&self) -> f64;
+    /// The state at t = 0 from the initial conditions.
+    fn initial(&self) -> Self::State;
+    /// Integrates one period, adding its integrals to `sums` and, when `runs` is given,
+    /// recording its mode runs. The load phase is reset exactly at the boundary.
+    fn period(
+        &self,
+        state: &mut Self::State,
+        sums: &mut Integrals,
+        runs: Option<&mut Vec<(bool, u64)>>,
+    );
+    /// (u1, du1/dt, du2/dt): the periodic part compared between boundaries.
+    fn periodic_part(&self, state: &Self::State) -> [f64; 3];
+    /// The displacement of mass 2.
+    fn u2(&self, state: &Self::State) -> f64;
+    /// Jumps from `after` (reached from `before` over one period with the given mode runs) to
+    /// the fixed point of the period map; returns false where that is not possible.
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[(bool, u64)]) -> bool;
+}
+
+/// The relative change of the periodic part between two boundaries, each component against
+/// its scale over the period (the rms of du1/dt and du2/dt, and rms(du1/dt)/ω for u1).
+fn relative_change(a: [f64; 3], b: [f64; 3], sums: &Integrals, period: f64, omega: f64) -> f64 {
+    let rms_v1 = (sums.v1_sq / period).sqrt();
+    let rms_v2 = (sums.v2_sq / period).sqrt();
+    let scale = [rms_v1 / omega, rms_v1, rms_v2];
+    (0..3)
+        .map(|i| {
+            let d = (a[i] - b[i]).abs();
+            if d == 0.0 {
+                0.0
+            } else {
+                d / scale[i].max(f64::MIN_POSITIVE)
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Runs `integrator` to steady state (or for a fixed number of periods) and returns the
+/// characteristics of the last period.
+pub(crate) fn solve<P: Periodic>(
+    integrator: &P,
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    start: Option<P::State>,
+) -> Result<(Characteristics, P::State), Error> {
+    let n = integrator.steps_per_period();
+    let budget_periods = (settings.max_steps / n.max(1)).min(u64::from(u32::MAX)) as u32;
+    let max_periods = match settings.periods {
+        Some(p) => {
+            if u64::from(p) * n > settings.max_steps {
+                return Err(Error::StepBudget {
+                    needed: p as f64 * n as f64,
+                    budget: settings.max_steps,
+                });
+            }
+            p
+        }
+        None => settings.max_periods.min(budget_periods),
+    };
+    if max_periods == 0 {
+        return Err(Error::StepBudget {
+            needed: n as f64,
+            budget: settings.max_steps,
+        });
+    }
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let mut state = start.unwrap_or_else(|| integrator.initial());
+    let mut accelerate = settings.accelerate && settings.periods.is_none();
+    let mut runs = Vec::new();
+    let mut last_change = f64::INFINITY;
+    let mut jumped = false;
+    for k in 1..=max_periods {
+        let before = state;
+        let mut sums = Integrals::default();
+        runs.clear();
+        integrator.period(&mut state, &mut sums, accelerate.then_some(&mut runs));
+        let change = relative_change(
+            integrator.periodic_part(&before),
+            integrator.periodic_part(&state),
+            &sums,
+            period,
+            omega,
+        );
+        let converged = change <= settings.tolerance;
+        if converged || k == max_periods || !change.is_finite() {
+            let drift = integrator.u2(&state) - integrator.u2(&before);
+            let mut c = Characteristics::from_period(
+                params,
+                omega,
+                &sums,
+                drift,
+                integrator.dt(),
+                n,
+                integrator.chatter_bound(),
+            );
+            c.periods = k;
+            c.steps = u64::from(k) * n;
+            c.converged = converged;
+            c.change = change;
+            return Ok((c, state));
+        }
+        if accelerate {
+            // A jump that did not reduce the change means the mode sequence is still moving
+            // (or the map is not contracting): continue with plain periods.
+            if jumped && change >= last_change {
+                accelerate = false;
+            } else {
+                jumped = integrator.jump(&before, &mut state, &runs);
+                accelerate = jumped;
+            }
+        }
+        last_change = change;
+    }
+    unreachable!("the loop returns at its last period")
+}
+
+/// The penalty model as a period integrator.
+pub(crate) struct Penalty {
+    pub(crate) stepper: Stepper,
+    pub(crate) params: Params,
+    pub(crate) steps: u64,
+    pub(crate) rule: SwitchRule,
+}
+
+impl Penalty {
+    /// Validates the input and builds the integrator for one ω.
+    pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
+        params.validate()?;
+        check_omega(omega)?;
+        settings.validate()?;
+        let steps = settings.steps_per_period(params, omega)?;
+        let dt = 2.0 * std::f64::consts::PI / omega / steps as f64;
+        Ok(Self {
+            stepper: Stepper::new(params, omega, dt),
+            params: *params,
+            steps,
+            rule: settings.switch_rule,
+        })
+    }
+}
+
+type Vector5 = SVector<f64, 5>;
+
+fn dynamic_part(s: &crate::newmark::State) -> Vector5 {
+    Vector5::new(s.u1, s.v1, s.a1, s.v2, s.a2)
+}
+
+/// `m` to the power `k` by repeated squaring.
+fn power(m: &StepMatrix, mut k: u64) -> StepMatrix {
+    let mut result = StepMatrix::identity();
+    let mut base = *m;
+    while k > 0 {
+        if k & 1 == 1 {
+            result = base * result;
+        }
+        base = base * base;
+        k >>= 1;
+    }
+    result
+}
+
+impl Periodic for Penalty {
+    type State = crate::newmark::State;
+
+    fn steps_per_period(&self) -> u64 {
+        self.steps
+    }
+
+    fn dt(&self) -> f64 {
+        self.stepper.dt
+    }
+
+    fn chatter_bound(&self) -> f64 {
+        self.params.chatter_bound()
+    }
+
+    fn initial(&self) -> Self::State {
+        let i = self.params.initial;
+        self.stepper.start(0.0, i.u1, i.u2, i.v1, i.v2)
+    }
+
+    fn period(
+        &self,
+        state: &mut Self::State,
+        sums: &mut Integrals,
+        runs: Option<&mut Vec<(bool, u64)>>,
+    ) {
+        let t_end = state.t + 2.0 * std::f64::consts::PI / self.stepper.omega;
+        match (runs, self.rule) {
+            (Some(r), SwitchRule::Located) => {
+                self.stepper
+                    .advance::<true>(state, self.steps, sums, |m, l| r.push((m, l)))
+            }
+            (Some(r), SwitchRule::StepStart) => {
+                self.stepper
+                    .advance::<false>(state, self.steps, sums, |m, l| r.push((m, l)))
+            }
+            (None, SwitchRule::Located) => {
+                self.stepper
+                    .advance::<true>(state, self.steps, sums, |_, _| {})
+            }
+            (None, SwitchRule::StepStart) => {
+                self.stepper
+                    .advance::<false>(state, self.steps, sums, |_, _| {})
+            }
+        }
+        // Whole periods keep the load phase at zero; resetting it removes the recurrence's drift.
+        state.t = t_end;
+        state.sin = 0.0;
+        state.cos = 1.0;
+    }
+
+    fn periodic_part(&self, s: &Self::State) -> [f64; 3] {
+        [s.u1, s.v1, s.v2]
+    }
+
+    fn u2(&self, s: &Self::State) -> f64 {
+        s.u2
+    }
+
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[(bool, u64)]) -> bool {
+        let matrices = [
+            self.stepper.step_matrix(false),
+            self.stepper.step_matrix(true),
+        ];
+        let phi = runs
+            .iter()
+            .fold(StepMatrix::identity(), |acc, &(mode, len)| {
+                power(&matrices[usize::from(mode)], len) * acc
+            });
+        let x0 = dynamic_part(before);
+        let x1 = dynamic_part(after);
+        let Some(d) = (StepMatrix::identity() - phi).lu().solve(&(x1 - x0)) else {
+            return false;
+        };
+        let x = x0 + d;
+        if !x.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        (after.u1, after.v1, after.a1, after.v2, after.a2) = (x[0], x[1], x[2], x[3], x[4]);
+        true
+    }
+}
+
+/// The characteristics of the penalty or clutch model at one ω over its steady period.
+pub fn characteristics(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+) -> Result<Characteristics, Error> {
+    match settings.model {
+        crate::settings::Model::Penalty => {
+            let p = Penalty::new(params, omega, settings)?;
+            solve(&p, params, omega, settings, None).map(|(c, _)| c)
+        }
+        crate::settings::Model::Clutch => {
+            let c = crate::clutch::Clutch::new(params, omega, settings)?;
+            solve(&c, params, omega, settings, None).map(|(c, _)| c)
+        }
+    }
+}

@@ -1,0 +1,121 @@
+//! Sweeps of the characteristics over ω: each point independent, results as arrays.
+
+use serde::{Deserialize, Serialize};
+
+use crate::characteristics::Characteristics;
+use crate::error::Error;
+use crate::model::{check, Params};
+use crate::settings::Settings;
+use crate::steady::characteristics;
+
+/// A grid of ω values, evenly spaced on a linear or a logarithmic scale.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Grid {
+    /// The first ω.
+    pub omega_min: f64,
+    /// The last ω.
+    pub omega_max: f64,
+    /// The number of points (at least 1).
+    pub points: usize,
+    /// Logarithmic spacing instead of linear.
+    #[serde(default)]
+    pub log: bool,
+}
+
+/// The most ω points one sweep accepts.
+pub const MAX_POINTS: usize = 100_000;
+
+impl Grid {
+    /// The ω values of the grid, after checking the range.
+    pub fn omegas(&self) -> Result<Vec<f64>, Error> {
+        check("omega_min", self.omega_min, 0.0, true)?;
+        check("omega_max", self.omega_max, 0.0, true)?;
+        if self.omega_max < self.omega_min {
+            return Err(Error::BadRange {
+                min: self.omega_min,
+                max: self.omega_max,
+            });
+        }
+        if self.points == 0 || self.points > MAX_POINTS {
+            return Err(Error::OutOfRange {
+                name: "points",
+                value: self.points as f64,
+                min: 1.0,
+                strict: false,
+            });
+        }
+        let n = self.points;
+        let at = |i: usize| {
+            let f = if n == 1 {
+                0.0
+            } else {
+                i as f64 / (n - 1) as f64
+            };
+            if self.log {
+                (self.omega_min.ln() + f * (self.omega_max / self.omega_min).ln()).exp()
+            } else {
+                self.omega_min + f * (self.omega_max - self.omega_min)
+            }
+        };
+        Ok((0..n).map(at).collect())
+    }
+}
+
+/// The characteristics over a list of ω, as parallel arrays.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Sweep {
+    /// The ω values.
+    pub omega: Vec<f64>,
+    /// Mean du2/dt at each ω (eq. 8).
+    pub mean_v2: Vec<f64>,
+    /// Useful work A_n (eq. 10).
+    pub a_n: Vec<f64>,
+    /// Driving work A_v (eq. 11).
+    pub a_v: Vec<f64>,
+    /// Efficiency η (eq. 12).
+    pub eta: Vec<f64>,
+    /// Relative energy-balance residual.
+    pub energy_residual: Vec<f64>,
+    /// Periods integrated.
+    pub periods: Vec<u32>,
+    /// Whether the steady state was reached.
+    pub converged: Vec<bool>,
+    /// Integration steps taken in all.
+    pub steps: u64,
+}
+
+impl Sweep {
+    /// Appends one point.
+    pub fn push(&mut self, c: &Characteristics) {
+        self.omega.push(c.omega);
+        self.mean_v2.push(c.mean_v2);
+        self.a_n.push(c.a_n);
+        self.a_v.push(c.a_v);
+        self.eta.push(c.eta);
+        self.energy_residual.push(c.energy_residual);
+        self.periods.push(c.periods);
+        self.converged.push(c.converged);
+        self.steps += c.steps;
+    }
+}
+
+/// The characteristics at each of `omegas`. The step budget applies to the whole sweep.
+pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Result<Sweep, Error> {
+    let mut out = Sweep::default();
+    let mut left = settings.max_steps;
+    for &omega in omegas {
+        let point = Settings {
+            max_steps: left,
+            ..*settings
+        };
+        let c = characteristics(params, omega, &point)?;
+        left -= c.steps.min(left);
+        out.push(&c);
+    }
+    Ok(out)
+}
+
+/// The characteristics over a grid of ω.
+pub fn sweep(params: &Params, grid: &Grid, settings: &Settings) -> Result<Sweep, Error> {
+    sweep_omegas(params, &grid.omegas()?, settings)
+}
