@@ -1,0 +1,295 @@
+//! Argument parsing and output of the `vibromotor` command.
+
+use std::fmt::Write as _;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use vibromotor::{
+    characteristics, history, Characteristics, Grid, Initial, Model, Params, Settings,
+};
+
+/// Exit code for invalid arguments, as for clap's own usage errors.
+const USAGE: i32 = 2;
+
+#[derive(Parser)]
+#[command(
+    name = "vibromotor",
+    version,
+    about = "The vibromotor model of the paper, headless"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Characteristics (mean du2/dt, A_n, A_v, η) over the steady period at each ω.
+    Characteristics {
+        /// Comma-separated excitation frequencies.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        omega: Vec<f64>,
+        #[command(flatten)]
+        system: System,
+        #[arg(long, value_enum, default_value = "json")]
+        format: Format,
+    },
+    /// A time history from the initial conditions: t,u1,u2,v1,v2,v1_minus_v2,engaged.
+    History {
+        /// Excitation frequency.
+        #[arg(long, allow_negative_numbers = true)]
+        omega: f64,
+        /// End of the simulated time.
+        #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
+        t_end: f64,
+        /// Most rows printed (the run is sampled evenly).
+        #[arg(long, default_value_t = 100_000)]
+        max_samples: usize,
+        #[command(flatten)]
+        system: System,
+        #[arg(long, value_enum, default_value = "csv")]
+        format: Format,
+    },
+    /// Characteristics over a grid of ω.
+    Sweep {
+        #[arg(long, allow_negative_numbers = true)]
+        omega_min: f64,
+        #[arg(long, allow_negative_numbers = true)]
+        omega_max: f64,
+        #[arg(long, default_value_t = 120)]
+        points: usize,
+        /// Logarithmic spacing.
+        #[arg(long)]
+        log: bool,
+        #[command(flatten)]
+        system: System,
+        #[arg(long, value_enum, default_value = "csv")]
+        format: Format,
+    },
+}
+
+/// Parameters (13), initial conditions (14) and numerical settings, all with the paper's defaults.
+#[derive(Args)]
+struct System {
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    mu: f64,
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    h1: f64,
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    h2: f64,
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    n1: f64,
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    a: f64,
+    #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
+    f2: f64,
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    lambda: f64,
+    /// u1(0).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    u1: f64,
+    /// u2(0).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    u2: f64,
+    /// du1/dt(0).
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    v1: f64,
+    /// du2/dt(0).
+    #[arg(long, default_value_t = 0.15, allow_negative_numbers = true)]
+    v2: f64,
+    /// Time step (default: automatic).
+    #[arg(long, allow_negative_numbers = true)]
+    dt: Option<f64>,
+    /// Integrate this many periods instead of detecting the steady state.
+    #[arg(long)]
+    periods: Option<u32>,
+    /// Coupling model.
+    #[arg(long, value_enum, default_value = "penalty")]
+    model: ModelArg,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ModelArg {
+    Penalty,
+    Clutch,
+}
+
+#[derive(Clone, Copy, ValueEnum, PartialEq)]
+enum Format {
+    Json,
+    Csv,
+}
+
+impl System {
+    fn params(&self) -> Params {
+        Params {
+            mu: self.mu,
+            h1: self.h1,
+            h2: self.h2,
+            n1: self.n1,
+            a: self.a,
+            f2: self.f2,
+            lambda: self.lambda,
+            initial: Initial {
+                u1: self.u1,
+                u2: self.u2,
+                v1: self.v1,
+                v2: self.v2,
+            },
+        }
+    }
+
+    fn settings(&self) -> Settings {
+        let model = match self.model {
+            ModelArg::Penalty => Model::Penalty,
+            ModelArg::Clutch => Model::Clutch,
+        };
+        Settings {
+            model,
+            dt: self.dt,
+            periods: self.periods,
+            ..Settings::default()
+        }
+    }
+}
+
+const FIELDS: [&str; 9] = [
+    "omega",
+    "mean_v2",
+    "a_n",
+    "a_v",
+    "eta",
+    "periods",
+    "steps",
+    "converged",
+    "energy_residual",
+];
+
+/// One record per ω: the JSON carries every field of [`Characteristics`] (NaN as null).
+fn print_records(records: &[Characteristics], format: Format) -> String {
+    if format == Format::Json {
+        return serde_json::to_string_pretty(records).unwrap_or_default();
+    }
+    let mut out = FIELDS.join(",");
+    for c in records {
+        let _ = write!(
+            out,
+            "\n{:?},{:?},{:?},{:?},{:?},{},{},{},{:?}",
+            c.omega,
+            c.mean_v2,
+            c.a_n,
+            c.a_v,
+            c.eta,
+            c.periods,
+            c.steps,
+            c.converged,
+            c.energy_residual
+        );
+    }
+    out
+}
+
+fn run(cli: Cli) -> Result<String, vibromotor::Error> {
+    match cli.command {
+        Command::Characteristics {
+            omega,
+            system,
+            format,
+        } => {
+            let (params, settings) = (system.params(), system.settings());
+            let records = omega
+                .iter()
+                .map(|&w| characteristics(&params, w, &settings))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(print_records(&records, format))
+        }
+        Command::Sweep {
+            omega_min,
+            omega_max,
+            points,
+            log,
+            system,
+            format,
+        } => {
+            let (params, settings) = (system.params(), system.settings());
+            let grid = Grid {
+                omega_min,
+                omega_max,
+                points,
+                log,
+            };
+            let records = grid
+                .omegas()?
+                .into_iter()
+                .map(|w| characteristics(&params, w, &settings))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(print_records(&records, format))
+        }
+        Command::History {
+            omega,
+            t_end,
+            max_samples,
+            system,
+            format,
+        } => {
+            let h = history(
+                &system.params(),
+                omega,
+                &system.settings(),
+                t_end,
+                max_samples,
+            )?;
+            if format == Format::Json {
+                return Ok(serde_json::to_string(&h).unwrap_or_default());
+            }
+            let mut out = String::from("t,u1,u2,v1,v2,v1_minus_v2,engaged");
+            for i in 0..h.len() {
+                let _ = write!(
+                    out,
+                    "\n{:?},{:?},{:?},{:?},{:?},{:?},{}",
+                    h.t[i],
+                    h.u1[i],
+                    h.u2[i],
+                    h.v1[i],
+                    h.v2[i],
+                    h.v1[i] - h.v2[i],
+                    u8::from(h.engaged[i])
+                );
+            }
+            Ok(out)
+        }
+    }
+}
+
+/// Parses the arguments, runs the command, prints its output; returns the exit code.
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            if !e.use_stderr() {
+                // --help and --version print in full.
+                let _ = e.print();
+                return 0;
+            }
+            // One line naming the offending argument, without clap's usage footer.
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("invalid arguments");
+            eprintln!("vibromotor: {}", first.trim_start_matches("error: "));
+            return USAGE;
+        }
+    };
+    match run(cli) {
+        Ok(text) => {
+            println!("{text}");
+            0
+        }
+        Err(e) => {
+            eprintln!("vibromotor: {e}");
+            USAGE
+        }
+    }
+}

@@ -1,0 +1,16 @@
+//! `vibromotor`: the engine on the command line, for headless design exploration.
+//!
+//! ```text
+//! vibromotor characteristics --omega 0.1,0.5,3 [--mu 2 …] [--format json|csv]
+//! vibromotor history --omega 3 --t-end 60 [--format csv|json]
+//! vibromotor sweep --omega-min 0.1 --omega-max 3 --points 120 [--log] [--format csv|json]
+//! ```
+//! Invalid arguments print one line naming the parameter and exit with code 2.
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli;
+
+fn main() {
+    #[cfg(not(target_arch = "wasm32"))]
+    std::process::exit(cli::main());
+}
