@@ -1,0 +1,117 @@
+/**
+ * The SWEEP-120 benchmark of issue 5, run in the browser by bench/run.mjs (or by hand: open
+ * bench/index.html over HTTP from the repository root and read the console).
+ *
+ * It times the WebAssembly engine through the same worker pool the page uses, and the plain
+ * JavaScript baseline (bench/baseline.js) on this page's main thread, in the same run; both are
+ * compared with a reference computed once by the engine with a fine step and a tight tolerance.
+ * The figures go to `window.benchResult`, and `document.body.dataset.done` becomes "1" (or
+ * "error", with the message in `window.benchError`).
+ */
+import { SweepPool } from '../www/sweep-pool.js';
+import { baselineSweep, PAPER } from './baseline.js';
+
+const query = new URLSearchParams(location.search);
+/** Timed runs of the engine after the warm-up; the median is reported. */
+const RUNS = Number(query.get('runs') ?? 15);
+/** Timed runs of the baseline (each takes a few hundred ms). */
+const BASELINE_RUNS = Number(query.get('baselineRuns') ?? 5);
+/** Untimed runs first, so that the engine's code is compiled by the optimising tier. */
+const WARMUP = 3;
+
+/** The paper's settings for the engine: automatic dt, steady state by Newton. */
+const SETTINGS = {};
+/** The reference: a step ten times finer than the automatic one and a tight tolerance. */
+const REFERENCE_SETTINGS = { dt: 0.0005, tolerance: 1e-11 };
+
+/** ω = 0.1 … 3.0 in 120 evenly spaced points. */
+export function sweep120() {
+  return Float64Array.from({ length: 120 }, (_, i) => 0.1 + (2.9 * i) / 119);
+}
+
+function median(values) {
+  const s = [...values].sort((x, y) => x - y);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
+}
+
+/** The worst relative error of η, A_v and v̄2 against the reference, and where it occurs. */
+function worstError(result, reference) {
+  let worst = { error: 0, field: '', omega: NaN };
+  for (const field of ['eta', 'a_v', 'mean_v2']) {
+    for (let i = 0; i < reference.omega.length; i++) {
+      const ref = reference[field][i];
+      const e = Math.abs(result[field][i] - ref) / Math.abs(ref);
+      // A NaN (a diverged or missing point) must count as the worst error, not be skipped.
+      if (!(e <= worst.error)) worst = { error: e, field, omega: reference.omega[i] };
+    }
+  }
+  return worst;
+}
+
+/** Times `runs` sweeps through `pool` after the warm-up; returns the times and the last result. */
+async function timePool(pool, omegas, runs) {
+  let result;
+  for (let i = 0; i < WARMUP; i++) {
+    result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
+  }
+  const times = [];
+  for (let i = 0; i < runs; i++) {
+    const t0 = performance.now();
+    result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
+    times.push(performance.now() - t0);
+  }
+  return { times, result };
+}
+
+async function main() {
+  const omegas = sweep120();
+  const out = { runs: RUNS, baselineRuns: BASELINE_RUNS, cores: navigator.hardwareConcurrency };
+
+  const pool = new SweepPool();
+  await pool.ready;
+  out.workers = pool.size;
+
+  let t0 = performance.now();
+  const reference = await pool.run({ params: PAPER, settings: REFERENCE_SETTINGS, omegas }).promise;
+  out.referenceMs = performance.now() - t0;
+  out.referenceSteps = reference.steps;
+  out.referenceUnconverged = reference.converged.filter((c) => c !== 1).length;
+
+  const ours = await timePool(pool, omegas, RUNS);
+  out.oursMs = median(ours.times);
+  out.oursMinMs = Math.min(...ours.times);
+  out.oursMaxMs = Math.max(...ours.times);
+  out.oursSteps = ours.result.steps;
+  out.oursUnconverged = ours.result.converged.filter((c) => c !== 1).length;
+  out.oursError = worstError(ours.result, reference);
+  pool.terminate();
+
+  // One worker alone gives the engine's single-core speed in the browser.
+  const single = new SweepPool({ workers: 1 });
+  await single.ready;
+  const one = await timePool(single, omegas, Math.max(3, Math.ceil(RUNS / 3)));
+  out.singleMs = median(one.times);
+  single.terminate();
+
+  let base = baselineSweep(PAPER, omegas); // warm-up
+  const baseTimes = [];
+  for (let i = 0; i < BASELINE_RUNS; i++) {
+    t0 = performance.now();
+    base = baselineSweep(PAPER, omegas);
+    baseTimes.push(performance.now() - t0);
+  }
+  out.baselineMs = median(baseTimes);
+  out.baselineSteps = base.steps;
+  out.baselineError = worstError(base, reference);
+
+  window.benchResult = out;
+  document.body.dataset.done = '1';
+  console.log(JSON.stringify(out, null, 2));
+}
+
+main().catch((err) => {
+  window.benchError = String(err && err.stack ? err.stack : err);
+  document.body.dataset.done = 'error';
+  console.error(err);
+});

@@ -1,0 +1,152 @@
+/**
+ * The browser half of `npm run bench` (issue 5): serves the repository (with the release build
+ * in www/pkg) on a local port, runs the SWEEP-120 harness (bench/index.html) and the real page
+ * (www/index.html) in headless Chromium, and prints the table with PASS/MISS beside each target.
+ *
+ *   node bench/run.mjs [--runs 15] [--loads 5] [--inputs 60] [--json out.json]
+ *
+ * Build first (scripts/bench.sh does): `wasm-pack build crate --target web --release
+ * --out-dir ../www/pkg`. Playwright comes from `playwright-core` (or `@playwright/test`) in
+ * node_modules, or from the module path in $PLAYWRIGHT_CORE; the browser is /usr/bin/chromium
+ * (or $CHROMIUM). The figures are printed, never asserted: the exit code says only whether the
+ * benchmark ran.
+ */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+import { serve } from './serve.mjs';
+import { measurePage } from './page.mjs';
+
+/** The tree to serve: this repository, or $BENCH_ROOT (a copy with another build). */
+const ROOT = process.env.BENCH_ROOT ?? join(dirname(fileURLToPath(import.meta.url)), '..');
+const WASM = join(ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
+
+/** The flags TOOLCHAIN.md found to work for Debian's Chromium here. */
+const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--headless',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+}
+
+/** Playwright's Chromium launcher from whichever package is installed. */
+async function chromiumLauncher() {
+  const tried = [];
+  const candidates = [process.env.PLAYWRIGHT_CORE, 'playwright-core', '@playwright/test'];
+  for (const name of candidates.filter(Boolean)) {
+    try {
+      const spec = name.startsWith('/') ? pathToFileURL(name).href : name;
+      const mod = await import(spec);
+      const chromium = mod.chromium ?? mod.default?.chromium;
+      if (chromium) return chromium;
+    } catch (err) {
+      tried.push(`${name}: ${err.message.split('\n')[0]}`);
+    }
+  }
+  throw new Error(`no Playwright found (npm install at the repository root):\n  ${tried.join('\n  ')}`);
+}
+
+/** Runs bench/index.html to completion and returns its figures. */
+async function runHarness(browser, base, runs) {
+  const page = await browser.newPage();
+  page.on('console', (m) => {
+    if (m.type() === 'error') console.error(`[harness] ${m.text()}`);
+  });
+  page.on('pageerror', (e) => console.error(`[harness] ${e.message}`));
+  await page.goto(`${base}/bench/index.html?runs=${runs}`);
+  await page.waitForFunction(() => document.body && document.body.dataset.done, null, {
+    timeout: 600_000,
+    polling: 200,
+  });
+  const done = await page.evaluate(() => document.body.dataset.done);
+  if (done !== '1') throw new Error(`harness failed: ${await page.evaluate(() => window.benchError)}`);
+  const result = await page.evaluate(() => window.benchResult);
+  await page.close();
+  return result;
+}
+
+const fmt = {
+  ms: (v) => (Number.isFinite(v) ? `${v.toFixed(1)} ms` : 'n/a'),
+  err: (e) => (e && Number.isFinite(e.error) ? `${e.error.toExponential(1)} (${e.field} at ω=${e.omega.toFixed(3)})` : 'n/a'),
+  rate: (v) => (Number.isFinite(v) ? `${(v / 1e6).toFixed(1)} M steps/s` : 'n/a'),
+  kb: (v) => `${(v / 1024).toFixed(1)} KB`,
+};
+
+/** PASS or MISS, or a dash where the figure could not be measured. */
+function verdict(ok) {
+  return ok === undefined ? '-' : ok ? 'PASS' : 'MISS';
+}
+
+function printTable(rows) {
+  const w0 = Math.max(...rows.map((r) => r[0].length));
+  const w1 = Math.max(...rows.map((r) => r[1].length));
+  const w2 = Math.max(...rows.map((r) => r[2].length));
+  const line = (r) => `${r[0].padEnd(w0)}  ${r[1].padEnd(w1)}  ${r[2].padEnd(w2)}  ${r[3]}`;
+  console.log(line(['measure', 'figure', 'target', 'verdict']));
+  console.log(line(['-'.repeat(w0), '-'.repeat(w1), '-'.repeat(w2), '-------']));
+  for (const r of rows) console.log(line(r));
+}
+
+async function main() {
+  const runs = Number(option('runs', 15));
+  const loads = Number(option('loads', 5));
+  const inputs = Number(option('inputs', 60));
+  const jsonOut = option('json', null);
+
+  const wasm = readFileSync(WASM);
+  const wasmRaw = wasm.length;
+  const wasmGzip = gzipSync(wasm, { level: 9 }).length;
+
+  const chromium = await chromiumLauncher();
+  const server = await serve(ROOT);
+  const base = `http://127.0.0.1:${server.address().port}`;
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: CHROMIUM_ARGS,
+  });
+  let h;
+  let p;
+  try {
+    h = await runHarness(browser, base, runs);
+    p = await measurePage(browser, `${base}/www/index.html`, { loads, inputs });
+  } finally {
+    await browser.close();
+    server.close();
+  }
+
+  const ratio = h.baselineMs / h.oursMs;
+  const accurate = (e) => e && e.error <= 1e-4;
+  const rows = [
+    ['SWEEP-120 wasm, worker pool (median)', `${fmt.ms(h.oursMs)} (min ${fmt.ms(h.oursMinMs)}, max ${fmt.ms(h.oursMaxMs)}; ${h.runs} runs, ${h.workers} workers)`, '≤ 25 ms', verdict(h.oursMs <= 25)],
+    ['SWEEP-120 wasm, one worker (median)', fmt.ms(h.singleMs), '', ''],
+    ['SWEEP-120 JS baseline (median)', `${fmt.ms(h.baselineMs)} (${h.baselineRuns} runs, main thread)`, '', ''],
+    ['speed-up over the baseline', `${ratio.toFixed(1)}×`, '≥ 10×', verdict(ratio >= 10)],
+    ['worst rel. error, wasm', fmt.err(h.oursError), '≤ 1e-4', verdict(accurate(h.oursError))],
+    ['worst rel. error, baseline', fmt.err(h.baselineError), '(reported)', ''],
+    ['reference (dt 0.0005, tol 1e-11)', `${fmt.ms(h.referenceMs)}, ${(h.referenceSteps / 1e6).toFixed(1)} M steps, ${h.referenceUnconverged} unconverged`, '', ''],
+    ['steps, wasm / baseline', `${(h.oursSteps / 1e6).toFixed(2)} M / ${(h.baselineSteps / 1e6).toFixed(2)} M`, '', ''],
+    ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],
+    ['slider input → history redraw (median)', p.redraw ? `${fmt.ms(p.redraw.median)} (p90 ${fmt.ms(p.redraw.p90)}, ${p.redraw.count} inputs on ${p.redraw.control}; ${p.redraw.method})` : `n/a (${p.redrawNote})`, '≤ 8 ms', verdict(p.redraw ? p.redraw.median <= 8 : undefined)],
+    ['longest main-thread task during sweeps', p.longtask ? `${fmt.ms(p.longtask.longest)} (${p.longtask.count} long tasks over ${p.longtask.sweeps} sweeps)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
+    ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
+    ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
+  ];
+  console.log(`\nvibromotor browser benchmark — Chromium headless, ${h.cores} logical cores\n`);
+  printTable(rows);
+  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip }, null, 2));
+}
+
+main().catch((err) => {
+  console.error(`bench: ${err.stack ?? err}`);
+  process.exit(1);
+});

@@ -1,0 +1,267 @@
+/**
+ * A pool of Web Workers that computes sweeps of the characteristics over ω off the main thread.
+ *
+ *   import { SweepPool } from './sweep-pool.js';
+ *   const pool = new SweepPool({ workers });           // default min(4, hardwareConcurrency)
+ *   await pool.ready;
+ *   const job = pool.run({ params, settings, omegas, onProgress(done, total) {} });
+ *   const result = await job.promise;                   // or job.cancel()
+ *
+ * `result` holds Float64Arrays omega, mean_v2, a_n, a_v, eta, energy_residual, periods and
+ * converged (1/0), in the order of `omegas`, plus `steps` (integration steps in all) and `ms`
+ * (wall time from run() to the result). A cancelled job's promise rejects with an Error named
+ * 'AbortError'; an engine error rejects it with the engine's readable message.
+ *
+ * Why chunks: a low ω costs far more steps than a high one (its period is longer at the same
+ * step), so the ω list is cut into small interleaved chunks (chunk k takes points k, k+K, …),
+ * which cost about the same, and handed out one by one to whichever worker is free. Small
+ * chunks also make progress fine-grained and cancellation quick: a cancelled job's chunks that
+ * a worker has not started are dropped, so at most the chunk in hand is wasted.
+ */
+
+/** The fields of a result, in the order of the blocks the engine packs. */
+export const FIELDS = [
+  'omega',
+  'mean_v2',
+  'a_n',
+  'a_v',
+  'eta',
+  'energy_residual',
+  'periods',
+  'converged',
+];
+
+/** Chunks handed to one worker ahead of time, so that it never waits for the next message. */
+const DEPTH = 2;
+
+/** Chunks per worker a job is cut into, at the least: enough for the load to balance. */
+const CHUNKS_PER_WORKER = 8;
+
+/** The most points in one chunk, so that a long sweep still reports progress often. */
+const MAX_CHUNK_POINTS = 8;
+
+/** The error a cancelled job's promise rejects with. */
+function abortError() {
+  const err = new Error('the sweep was cancelled');
+  err.name = 'AbortError';
+  return err;
+}
+
+/** The default pool size: one worker per core, at most four. */
+function defaultWorkers() {
+  const cores = (typeof navigator !== 'undefined' && navigator.hardwareConcurrency) || 1;
+  return Math.min(4, Math.max(1, cores));
+}
+
+/** Cuts indices 0…n−1 into `count` interleaved chunks: chunk k holds k, k+count, k+2·count… */
+function interleave(n, count) {
+  const chunks = [];
+  for (let k = 0; k < count; k++) {
+    const indices = [];
+    for (let i = k; i < n; i += count) indices.push(i);
+    chunks.push(indices);
+  }
+  return chunks;
+}
+
+/** One sweep request: its chunks, what has come back, and how its promise settles. */
+class Job {
+  constructor(pool, { params, settings, omegas, onProgress }) {
+    this.params = params ?? {};
+    this.settings = settings ?? {};
+    this.omegas = omegas instanceof Float64Array ? omegas : Float64Array.from(omegas ?? []);
+    this.onProgress = typeof onProgress === 'function' ? onProgress : null;
+    this.started = performance.now();
+    const n = this.omegas.length;
+    const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
+    this.chunks = interleave(n, count);
+    this.next = 0;
+    this.done = 0;
+    this.steps = 0;
+    this.result = {};
+    for (const f of FIELDS) this.result[f] = new Float64Array(n);
+    this.settled = false;
+    this.promise = new Promise((resolve, reject) => {
+      this.resolve = resolve;
+      this.reject = reject;
+    });
+  }
+
+  /** Whether chunks are left to hand out. */
+  get pending() {
+    return !this.settled && this.next < this.chunks.length;
+  }
+
+  /** Copies one chunk's packed blocks to their places in the result arrays. */
+  store(indices, data) {
+    const m = indices.length;
+    FIELDS.forEach((f, b) => {
+      const out = this.result[f];
+      for (let j = 0; j < m; j++) out[indices[j]] = data[b * m + j];
+    });
+    this.steps += data[FIELDS.length * m];
+    this.done += m;
+  }
+
+  finish(err) {
+    this.settled = true;
+    if (err) {
+      this.reject(err);
+    } else {
+      this.result.steps = this.steps;
+      this.result.ms = performance.now() - this.started;
+      this.resolve(this.result);
+    }
+  }
+}
+
+/** A fixed set of module workers sharing a queue of sweep jobs, oldest job first. */
+export class SweepPool {
+  /** @param {{ workers?: number }} [options] */
+  constructor({ workers } = {}) {
+    this.size = Math.max(1, Math.floor(workers ?? defaultWorkers()));
+    this.jobs = [];
+    this.inflight = new Map(); // chunk id → { job, indices, slot }
+    this.nextId = 1;
+    this.slots = [];
+    const readies = [];
+    for (let i = 0; i < this.size; i++) {
+      const worker = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' });
+      const slot = { worker, ready: false, busy: 0 };
+      this.slots.push(slot);
+      readies.push(
+        new Promise((resolve, reject) => {
+          worker.onmessage = (event) => {
+            const msg = event.data;
+            if (msg.type === 'ready') {
+              slot.ready = true;
+              resolve();
+              this.pump();
+            } else if (msg.type === 'fatal') {
+              reject(new Error(`sweep worker failed to load the engine: ${msg.message}`));
+            } else {
+              this.receive(slot, msg);
+            }
+          };
+          // A module that fails to load or parse reports here, not through a message.
+          worker.onerror = (event) => {
+            event.preventDefault();
+            reject(new Error(`sweep worker failed: ${event.message || 'could not load sweep-worker.js'}`));
+          };
+        }),
+      );
+    }
+    /** Resolves once every worker has loaded the engine; rejects if one cannot. */
+    this.ready = Promise.all(readies).then(() => undefined);
+    // The rejection is the caller's to handle through `ready`; keep it from being reported twice.
+    this.ready.catch(() => {});
+  }
+
+  /**
+   * Starts a sweep; returns `{ promise, cancel }` at once.
+   * @param {{ params?: object, settings?: object, omegas: Float64Array | number[],
+   *           onProgress?: (done: number, total: number) => void }} request
+   */
+  run(request) {
+    const job = new Job(this, request);
+    if (job.omegas.length === 0) {
+      job.finish();
+    } else {
+      this.jobs.push(job);
+      this.pump();
+    }
+    return { promise: job.promise, cancel: () => this.cancel(job) };
+  }
+
+  /** Cancels every job not yet finished. */
+  cancelAll() {
+    for (const job of [...this.jobs]) this.cancel(job);
+  }
+
+  /** Stops the workers; jobs still running are cancelled first. */
+  terminate() {
+    this.cancelAll();
+    for (const slot of this.slots) slot.worker.terminate();
+    this.slots = [];
+  }
+
+  /** Settles `job` as cancelled and tells the workers to drop its chunks they hold. */
+  cancel(job) {
+    if (job.settled) return;
+    job.finish(abortError());
+    this.forget(job);
+  }
+
+  /** Removes a settled job from the queue and drops its chunks that workers have not started. */
+  forget(job) {
+    this.jobs = this.jobs.filter((j) => j !== job);
+    const byWorker = new Map();
+    for (const [id, entry] of this.inflight) {
+      if (entry.job !== job) continue;
+      if (!byWorker.has(entry.slot)) byWorker.set(entry.slot, []);
+      byWorker.get(entry.slot).push(id);
+    }
+    for (const [slot, ids] of byWorker) slot.worker.postMessage({ type: 'drop', ids });
+    // The chunk a worker is running still answers; `receive` then finds no job waiting for it.
+    this.pump();
+  }
+
+  /** Hands out chunks of the oldest jobs to workers with room in their queue. */
+  pump() {
+    for (const slot of this.slots) {
+      while (slot.ready && slot.busy < DEPTH) {
+        const job = this.jobs.find((j) => j.pending);
+        if (!job) return;
+        const indices = job.chunks[job.next++];
+        const omegas = new Float64Array(indices.length);
+        indices.forEach((i, j) => (omegas[j] = job.omegas[i]));
+        const id = this.nextId++;
+        this.inflight.set(id, { job, indices, slot });
+        slot.busy++;
+        slot.worker.postMessage(
+          { type: 'chunk', id, params: job.params, settings: job.settings, omegas },
+          [omegas.buffer],
+        );
+      }
+    }
+  }
+
+  /** Handles a worker's answer for one chunk, or its word that it dropped some. */
+  receive(slot, msg) {
+    if (msg.type === 'dropped') {
+      for (const id of msg.ids) {
+        if (this.inflight.delete(id)) slot.busy--;
+      }
+      this.pump();
+      return;
+    }
+    const entry = this.inflight.get(msg.id);
+    if (!entry) return;
+    this.inflight.delete(msg.id);
+    slot.busy--;
+    const { job, indices } = entry;
+    if (!job.settled) {
+      if (msg.type === 'error') {
+        job.finish(new Error(msg.message));
+        this.forget(job);
+        return;
+      }
+      job.store(indices, msg.data);
+      if (job.onProgress) {
+        // A throwing callback must not stall the pool: report it after the bookkeeping.
+        try {
+          job.onProgress(job.done, job.omegas.length);
+        } catch (err) {
+          queueMicrotask(() => {
+            throw err;
+          });
+        }
+      }
+      if (!job.settled && job.done === job.omegas.length) {
+        job.finish();
+        this.jobs = this.jobs.filter((j) => j !== job);
+      }
+    }
+    this.pump();
+  }
+}

@@ -1,0 +1,90 @@
+/**
+ * One worker of the sweep pool (see sweep-pool.js): it loads the WebAssembly engine once and
+ * then computes chunks of ω on request, one at a time, each in a single call into the engine.
+ *
+ * Messages in:  { type: 'chunk', id, params, settings, omegas: Float64Array }
+ *               { type: 'drop', ids: number[] }   (chunks of a cancelled job, not yet started)
+ * Messages out: { type: 'ready' } once the engine is loaded, or { type: 'fatal', message }
+ *               { type: 'done', id, data: Float64Array, ms }   (8·n blocks, then total steps)
+ *               { type: 'error', id, message }   (the engine's readable message)
+ *               { type: 'dropped', ids }   (chunks removed by a 'drop'; they get no answer)
+ *
+ * Chunks are queued here and started from a macrotask, so that a 'drop' sent after a chunk
+ * but before the worker reached it is seen first: a cancelled job costs at most the chunk
+ * already running.
+ */
+import init, { sweep_packed_steps } from './pkg/vibromotor.js';
+
+/** Chunks received and not yet started, oldest first. */
+const queue = [];
+/** Whether a drain of the queue is already scheduled. */
+let scheduled = false;
+/** Whether the engine is loaded; chunks wait in the queue until it is. */
+let loaded = false;
+
+/** The engine's error arrives as a string; anything else (a trap, say) as an Error. */
+function messageOf(err) {
+  if (typeof err === 'string') return err;
+  if (err && typeof err.message === 'string') return err.message;
+  return String(err);
+}
+
+/** Computes one chunk and posts its result, transferring the buffer instead of copying it. */
+function compute(chunk) {
+  const t0 = performance.now();
+  try {
+    const data = sweep_packed_steps(chunk.params, chunk.settings, chunk.omegas);
+    self.postMessage({ type: 'done', id: chunk.id, data, ms: performance.now() - t0 }, [
+      data.buffer,
+    ]);
+  } catch (err) {
+    self.postMessage({ type: 'error', id: chunk.id, message: messageOf(err) });
+  }
+}
+
+/**
+ * Runs one queued chunk, then yields to the event loop before the next, so that messages
+ * (new chunks, drops) that arrived meanwhile are handled in between.
+ */
+function drain() {
+  scheduled = false;
+  const chunk = queue.shift();
+  if (chunk) compute(chunk);
+  if (queue.length > 0) schedule();
+}
+
+/** A MessageChannel posts a macrotask without setTimeout's clamping. */
+const tick = new MessageChannel();
+tick.port1.onmessage = drain;
+
+function schedule() {
+  if (loaded && !scheduled) {
+    scheduled = true;
+    tick.port2.postMessage(null);
+  }
+}
+
+self.onmessage = (event) => {
+  const msg = event.data;
+  if (msg.type === 'chunk') {
+    queue.push(msg);
+    schedule();
+  } else if (msg.type === 'drop') {
+    const ids = new Set(msg.ids);
+    const dropped = [];
+    for (let i = queue.length - 1; i >= 0; i--) {
+      if (ids.has(queue[i].id)) dropped.push(queue.splice(i, 1)[0].id);
+    }
+    // The pool counts the chunks each worker holds; it learns here which ones will not answer.
+    if (dropped.length > 0) self.postMessage({ type: 'dropped', ids: dropped });
+  }
+};
+
+init().then(
+  () => {
+    loaded = true;
+    self.postMessage({ type: 'ready' });
+    if (queue.length > 0) schedule();
+  },
+  (err) => self.postMessage({ type: 'fatal', message: messageOf(err) }),
+);
