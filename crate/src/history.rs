@@ -53,6 +53,9 @@ impl History {
     }
 }
 
+/// The most samples a history keeps, whatever is asked: 10⁶ samples are 48 MB of series.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 /// Integrates from the initial conditions to `t_end` and keeps at most about `max_samples`
 /// samples (every step when the run is short enough). The time step is chosen as for
 /// [`crate::characteristics`] at this ω, so histories and characteristics agree.
@@ -77,7 +80,9 @@ pub fn history(
         });
     }
     let steps = steps as u64;
-    let stride = (steps / max_samples.max(1) as u64).max(1);
+    let stride = steps
+        .div_ceil(max_samples.clamp(1, MAX_SAMPLES) as u64)
+        .max(1);
     let mut out = History {
         dt,
         stride,

@@ -56,6 +56,9 @@ pub struct Settings {
     pub accelerate: bool,
     /// The most integration steps one request may take; larger requests are refused.
     pub max_steps: u64,
+    /// In sweeps, start each ω from the previous ω's steady state instead of the initial
+    /// conditions (fewer periods where neighbouring ω behave alike).
+    pub warm_start: bool,
 }
 
 impl Default for Settings {
@@ -69,14 +72,30 @@ impl Default for Settings {
             max_periods: 5000,
             accelerate: true,
             max_steps: 200_000_000,
+            warm_start: false,
         }
     }
 }
 
 /// Steps per period of the automatic time step, for accuracy: measured errors of v̄2, A_v and
-/// η at the paper's parameters are about 0.35·(ω·dt)² relative, so 800 steps per period keep
-/// them near 2e-5 (see `tests/accuracy.rs`).
-pub const AUTO_STEPS_PER_PERIOD: u64 = 800;
+/// η are about 0.35·(ω·dt)² relative at the paper's parameters, so 1000 steps per period keep
+/// them near 1.5e-5, with room for lighter damping (see `tests/accuracy.rs`). The same number of
+/// steps per free period 2π/n1 of mass 1 bounds dt too, since every release of the coupling
+/// sets mass 1 ringing at its own frequency, which matters where ω < n1.
+pub const AUTO_STEPS_PER_PERIOD: u64 = 1000;
+
+/// How much finer than [`AUTO_STEPS_PER_PERIOD`] the automatic step must be for a lightly
+/// damped mass 1. Newmark's method lengthens the free period by (n1·dt)²/12 relative; near
+/// resonance that shifts the amplitude by about the quality factor Q = n1/h1 times as much, so
+/// the steps per period grow as √(Q/10) once Q exceeds the paper's 10 (capped at ten times).
+fn resonance_factor(params: &Params) -> f64 {
+    let q = if params.h1 > 0.0 {
+        params.n1 / params.h1
+    } else {
+        f64::INFINITY
+    };
+    (q / 10.0).clamp(1.0, 100.0).sqrt()
+}
 
 /// Fraction of the chatter bound the automatic time step stays under.
 pub const CHATTER_SAFETY: f64 = 0.5;
@@ -111,8 +130,9 @@ impl Settings {
     }
 
     /// The number of steps a period T = 2π/ω is divided into: from the requested dt, or
-    /// automatically the larger of [`AUTO_STEPS_PER_PERIOD`] and what keeps dt under
-    /// [`CHATTER_SAFETY`] times the chatter bound of the penalty model.
+    /// automatically the most of [`AUTO_STEPS_PER_PERIOD`] per period of the load, as many per
+    /// free period of mass 1, and what keeps dt under [`CHATTER_SAFETY`] times the chatter
+    /// bound of the penalty model.
     pub fn steps_per_period(&self, params: &Params, omega: f64) -> Result<u64, Error> {
         let period = 2.0 * std::f64::consts::PI / omega;
         let steps = match self.dt {
@@ -122,7 +142,10 @@ impl Settings {
                     Model::Penalty => params.chatter_bound(),
                     Model::Clutch => f64::INFINITY,
                 };
-                (AUTO_STEPS_PER_PERIOD as f64).max((period / (CHATTER_SAFETY * bound)).ceil())
+                let per_period = AUTO_STEPS_PER_PERIOD as f64 * resonance_factor(params);
+                let ringing = (per_period * params.n1 / omega).ceil();
+                let chatter = (period / (CHATTER_SAFETY * bound)).ceil();
+                per_period.max(ringing).max(chatter)
             }
         };
         if steps.is_nan() || steps > MAX_STEPS_PER_PERIOD {

@@ -278,20 +278,39 @@ impl Periodic for Penalty {
     }
 }
 
+/// A steady state carried from one ω of a sweep to the next: (u1, u2, du1/dt, du2/dt) at a
+/// period boundary, where the load's phase is zero whatever ω.
+pub type WarmStart = [f64; 4];
+
 /// The characteristics of the penalty or clutch model at one ω over its steady period.
 pub fn characteristics(
     params: &Params,
     omega: f64,
     settings: &Settings,
 ) -> Result<Characteristics, Error> {
+    characteristics_from(params, omega, settings, None).map(|(c, _)| c)
+}
+
+/// As [`characteristics`], starting from `warm` instead of the initial conditions when given;
+/// also returns the final period-boundary state, to warm-start a neighbouring ω.
+pub fn characteristics_from(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    warm: Option<WarmStart>,
+) -> Result<(Characteristics, WarmStart), Error> {
     match settings.model {
         crate::settings::Model::Penalty => {
             let p = Penalty::new(params, omega, settings)?;
-            solve(&p, params, omega, settings, None).map(|(c, _)| c)
+            let start = warm.map(|[u1, u2, v1, v2]| p.stepper.start(0.0, u1, u2, v1, v2));
+            let (c, s) = solve(&p, params, omega, settings, start)?;
+            Ok((c, [s.u1, s.u2, s.v1, s.v2]))
         }
         crate::settings::Model::Clutch => {
-            let c = crate::clutch::Clutch::new(params, omega, settings)?;
-            solve(&c, params, omega, settings, None).map(|(c, _)| c)
+            let cl = crate::clutch::Clutch::new(params, omega, settings)?;
+            let start = warm.map(|[u1, u2, v1, v2]| cl.start(0.0, u1, u2, v1, v2));
+            let (c, s) = solve(&cl, params, omega, settings, start)?;
+            Ok((c, [s.u1, s.u2, s.v1, s.v2]))
         }
     }
 }

@@ -6,7 +6,7 @@ use crate::characteristics::Characteristics;
 use crate::error::Error;
 use crate::model::{check, Params};
 use crate::settings::Settings;
-use crate::steady::characteristics;
+use crate::steady::characteristics_from;
 
 /// A grid of ω values, evenly spaced on a linear or a logarithmic scale.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -99,16 +99,22 @@ impl Sweep {
     }
 }
 
-/// The characteristics at each of `omegas`. The step budget applies to the whole sweep.
+/// The characteristics at each of `omegas`, each from the initial conditions, or from the
+/// previous point's steady state with `settings.warm_start`. The step budget applies to the
+/// whole sweep.
 pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Result<Sweep, Error> {
     let mut out = Sweep::default();
     let mut left = settings.max_steps;
+    let mut warm = None;
     for &omega in omegas {
         let point = Settings {
             max_steps: left,
             ..*settings
         };
-        let c = characteristics(params, omega, &point)?;
+        let (c, end) = characteristics_from(params, omega, &point, warm)?;
+        if settings.warm_start && c.converged {
+            warm = Some(end);
+        }
         left -= c.steps.min(left);
         out.push(&c);
     }

@@ -1,0 +1,232 @@
+//! Bad input gives typed errors carrying the numbers, and no input panics or hangs.
+
+use proptest::prelude::*;
+use vibromotor::known::paper;
+use vibromotor::{characteristics, history, sweep, Error, Grid, Initial, Model, Params, Settings};
+
+#[test]
+fn each_bad_parameter_is_named_with_its_value() {
+    let cases: Vec<(Params, &str)> = vec![
+        (Params { mu: 0.0, ..paper() }, "mu"),
+        (
+            Params {
+                mu: -2.0,
+                ..paper()
+            },
+            "mu",
+        ),
+        (
+            Params {
+                h1: -0.1,
+                ..paper()
+            },
+            "h1",
+        ),
+        (
+            Params {
+                h2: -0.1,
+                ..paper()
+            },
+            "h2",
+        ),
+        (
+            Params {
+                n1: -1.0,
+                ..paper()
+            },
+            "n1",
+        ),
+        (
+            Params {
+                lambda: -1.0,
+                ..paper()
+            },
+            "lambda",
+        ),
+        (
+            Params {
+                a: f64::NAN,
+                ..paper()
+            },
+            "a",
+        ),
+        (
+            Params {
+                f2: f64::INFINITY,
+                ..paper()
+            },
+            "f2",
+        ),
+        (
+            Params {
+                initial: Initial {
+                    v2: f64::NEG_INFINITY,
+                    ..Initial::default()
+                },
+                ..paper()
+            },
+            "du2/dt(0)",
+        ),
+    ];
+    for (p, name) in cases {
+        let err = characteristics(&p, 1.0, &Settings::default()).unwrap_err();
+        let text = err.to_string();
+        assert!(text.starts_with(name), "{text}");
+        match err {
+            Error::OutOfRange { name: n, .. } | Error::NotFinite { name: n, .. } => {
+                assert_eq!(n, name)
+            }
+            other => panic!("unexpected {other:?}"),
+        }
+    }
+    assert_eq!(
+        characteristics(&paper(), -1.0, &Settings::default()).unwrap_err(),
+        Error::OutOfRange {
+            name: "omega",
+            value: -1.0,
+            min: 0.0,
+            strict: true
+        }
+    );
+    let bad_dt = Settings {
+        dt: Some(0.0),
+        ..Settings::default()
+    };
+    assert!(characteristics(&paper(), 1.0, &bad_dt)
+        .unwrap_err()
+        .to_string()
+        .contains("dt"));
+}
+
+#[test]
+fn requests_over_the_step_budget_are_refused_before_running() {
+    let s = Settings {
+        periods: Some(1000),
+        max_steps: 10_000,
+        ..Settings::default()
+    };
+    match characteristics(&paper(), 1.0, &s) {
+        Err(Error::StepBudget { needed, budget }) => {
+            assert_eq!(budget, 10_000);
+            assert!(needed >= 1e6);
+        }
+        other => panic!("expected a budget error, got {other:?}"),
+    }
+    let tiny = Settings {
+        dt: Some(1e-300),
+        ..Settings::default()
+    };
+    assert!(matches!(
+        characteristics(&paper(), 1.0, &tiny),
+        Err(Error::StepBudget { .. })
+    ));
+    assert!(matches!(
+        history(&paper(), 1.0, &Settings::default(), 1e12, 100),
+        Err(Error::StepBudget { .. })
+    ));
+}
+
+#[test]
+fn reversed_sweep_range_is_refused() {
+    let g = Grid {
+        omega_min: 3.0,
+        omega_max: 1.0,
+        points: 10,
+        log: false,
+    };
+    assert_eq!(
+        sweep(&paper(), &g, &Settings::default()).unwrap_err(),
+        Error::BadRange { min: 3.0, max: 1.0 }
+    );
+}
+
+fn any_f64() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(0.0),
+        Just(-0.0),
+        Just(f64::MIN_POSITIVE / 4.0),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        -10.0..10.0f64,
+        0.01..1e4f64,
+        any::<f64>(),
+    ]
+}
+
+fn any_params() -> impl Strategy<Value = Params> {
+    (
+        proptest::array::uniform7(any_f64()),
+        proptest::array::uniform4(any_f64()),
+    )
+        .prop_map(|(p, i)| Params {
+            mu: p[0],
+            h1: p[1],
+            h2: p[2],
+            n1: p[3],
+            a: p[4],
+            f2: p[5],
+            lambda: p[6],
+            initial: Initial {
+                u1: i[0],
+                u2: i[1],
+                v1: i[2],
+                v2: i[3],
+            },
+        })
+}
+
+fn any_settings() -> impl Strategy<Value = Settings> {
+    (
+        any_f64(),
+        any_f64(),
+        prop::option::of(0u32..50),
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_map(|(dt, tolerance, periods, clutch, use_dt)| Settings {
+            model: if clutch {
+                Model::Clutch
+            } else {
+                Model::Penalty
+            },
+            dt: use_dt.then_some(dt),
+            periods,
+            tolerance,
+            max_periods: 40,
+            // A small budget keeps each case quick; refusal past it is part of what is tested.
+            max_steps: 300_000,
+            ..Settings::default()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn characteristics_never_panics(p in any_params(), omega in any_f64(), s in any_settings()) {
+        let _ = characteristics(&p, omega, &s);
+    }
+
+    #[test]
+    fn history_never_panics(p in any_params(), omega in any_f64(), s in any_settings(), t_end in any_f64(), n in 0usize..5000) {
+        let _ = history(&p, omega, &s, t_end, n);
+    }
+
+    #[test]
+    fn sweep_never_panics(p in any_params(), lo in any_f64(), hi in any_f64(), points in 0usize..4, log in any::<bool>(), s in any_settings()) {
+        let _ = sweep(&p, &Grid { omega_min: lo, omega_max: hi, points, log }, &s);
+    }
+
+    #[test]
+    fn valid_input_gives_finite_characteristics(
+        mu in 0.1..10.0f64, h in 0.01..1.0f64, n1 in 0.1..3.0f64, lambda in 0.0..2000.0f64, omega in 0.05..10.0f64,
+    ) {
+        let p = Params { mu, h1: h, h2: h, n1, lambda, ..paper() };
+        let c = characteristics(&p, omega, &Settings::default()).unwrap();
+        prop_assert!(c.mean_v2.is_finite() && c.a_v.is_finite() && c.eta.is_finite());
+        prop_assert!(c.a_v > 0.0, "the drive always puts work in over a steady period: {}", c.a_v);
+    }
+}
