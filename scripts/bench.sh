@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# `npm run bench` (issue 5): builds the release page, runs the native criterion benchmark, then
+# the browser benchmark (bench/run.mjs) in headless Chromium, which prints the table.
+#
+# Usage: scripts/bench.sh [--no-native] [bench/run.mjs options, e.g. --runs 15 --json out.json]
+#
+# Benchmarks print figures and never fail on them: the exit code says only whether they ran.
+# On a machine of 2 cores, anything else running (a build, a test suite) slows the figures;
+# run it on a quiet machine for numbers worth recording.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+say() { printf 'bench: %s\n' "$*" >&2; }
+
+native=1
+if [ "${1:-}" = --no-native ]; then
+  native=0
+  shift
+fi
+
+# wasm-opt must be npm's binaryen (Debian's breaks the externref table; see TOOLCHAIN.md).
+if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ]; then
+  say "installing npm packages (binaryen's wasm-opt, Playwright)"
+  if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi
+fi
+export PATH="$PWD/node_modules/.bin:$PATH"
+
+say "building the release page (wasm-pack --release, wasm-opt from node_modules)"
+wasm-pack build crate --target web --release --out-dir ../www/pkg >&2
+
+if [ "$native" = 1 ]; then
+  say "native: cargo bench --bench engine"
+  cargo bench -p vibromotor --bench engine
+fi
+
+say "browser: bench/run.mjs"
+node bench/run.mjs "$@"
