@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Release build of the page.
+#
+# Usage: scripts/build.sh [dist|page]
+#   dist (default, `npm run build`): the wasm into www/pkg, then a self-contained static folder
+#        dist/ (index.html, www/ with pkg/) that any static web host can serve as it is.
+#   page: only the wasm into www/pkg, for serving the repository root (`npm start`).
+# wasm-opt is npm's binaryen from node_modules/.bin (never Debian's; see TOOLCHAIN.md).
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+
+what="${1:-dist}"
+case "$what" in dist | page) ;; *) die "usage: scripts/build.sh [dist|page]" ;; esac
+
+bash scripts/setup.sh build
+check_wasm_opt
+
+say "building the wasm (release, wasm-opt $(wasm-opt --version | awk '{print $3}')) into www/pkg"
+# (wasm-pack's "failed to get wasm-pack version" is harmless: it cannot reach the crates.io web API.)
+wasm-pack build crate --target web --release --out-dir ../www/pkg --no-pack
+[ -f www/pkg/vibromotor_bg.wasm ] && [ -f www/pkg/vibromotor.js ] || die "wasm-pack left no www/pkg/vibromotor{.js,_bg.wasm}"
+say "www/pkg/vibromotor_bg.wasm: $(wc -c <www/pkg/vibromotor_bg.wasm) bytes"
+
+[ "$what" = dist ] || exit 0
+
+# dist/: only what the page loads. index.html and www/ (the page's modules, styles and pkg/).
+rm -rf dist
+mkdir -p dist
+cp index.html dist/
+cp -R www dist/www
+rm -f dist/www/pkg/.gitignore dist/www/pkg/package.json dist/www/pkg/README.md
+# Every local file index.html refers to must be in dist/.
+missing=0
+for ref in $(grep -oE '(src|href)="[^"#?]+' index.html | sed -E 's/^(src|href)="//' | grep -vE '^(https?:|data:|mailto:|//)'); do
+  ref="${ref#./}"
+  if [ ! -e "dist/$ref" ]; then
+    say "index.html refers to '$ref', which dist/ lacks"
+    missing=1
+  fi
+done
+[ "$missing" = 0 ] || die "dist/ is incomplete"
+say "dist/ is ready ($(du -sh dist | cut -f1)): copy it to any static host, or: node scripts/serve.mjs --dir dist"
