@@ -56,12 +56,14 @@ async function timePool(pool, omegas, runs) {
     result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
   }
   const times = [];
+  const busy = [];
   for (let i = 0; i < runs; i++) {
     const t0 = performance.now();
     result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
     times.push(performance.now() - t0);
+    busy.push(result.busyMs);
   }
-  return { times, result };
+  return { times, busy, result };
 }
 
 async function main() {
@@ -82,6 +84,7 @@ async function main() {
   out.oursMs = median(ours.times);
   out.oursMinMs = Math.min(...ours.times);
   out.oursMaxMs = Math.max(...ours.times);
+  out.oursBusyMs = median(ours.busy);
   out.oursSteps = ours.result.steps;
   out.oursUnconverged = ours.result.converged.filter((c) => c !== 1).length;
   out.oursError = worstError(ours.result, reference);
@@ -92,6 +95,7 @@ async function main() {
   await single.ready;
   const one = await timePool(single, omegas, Math.max(3, Math.ceil(RUNS / 3)));
   out.singleMs = median(one.times);
+  out.singleBusyMs = median(one.busy);
   single.terminate();
 
   let base = baselineSweep(PAPER, omegas); // warm-up

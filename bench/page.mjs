@@ -1,11 +1,11 @@
 /**
- * Measurements on the real page (www/index.html) for the benchmark: cold load to the first
+ * Measurements on the real page (index.html) for the benchmark: cold load to the first
  * drawn chart, slider input → time-history redraw latency, and the longest main-thread task
  * while sweeps run. Each returns `undefined` with a note when the page lacks what it needs, so
  * the table says "n/a" instead of a made-up figure.
  *
  * What the page offers and this relies on: `document.body.dataset.ready = "1"` once the first
- * chart is drawn; a range input for μ (#param-mu or #slider-mu, else the first range input);
+ * chart is drawn; a range input for μ (#slider-mu, else #param-mu, else the first range input);
  * and, where it makes them, performance measures whose name mentions the history redraw.
  */
 
@@ -16,7 +16,8 @@ function instrument() {
     if (Number.isNaN(window.__bench.readyAt) && document.body?.dataset.ready === '1') {
       window.__bench.readyAt = performance.now();
     }
-  }).observe(document.documentElement, { attributes: true, subtree: true, attributeFilter: ['data-ready'] });
+    // The document itself: an init script runs before <html> exists, and body comes later.
+  }).observe(document, { attributes: true, subtree: true, attributeFilter: ['data-ready'] });
   try {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) window.__bench.longtasks.push({ start: e.startTime, duration: e.duration });
@@ -64,10 +65,10 @@ async function dragSlider(page, inputs, gap) {
   return page.evaluate(
     async ({ inputs, gap }) => {
       const el =
-        document.querySelector('#param-mu') ||
         document.querySelector('#slider-mu') ||
+        document.querySelector('#param-mu') ||
         document.querySelector('input[type=range]');
-      if (!el) return { note: 'no μ slider (#param-mu, #slider-mu) on the page' };
+      if (!el) return { note: 'no μ slider (#slider-mu, #param-mu) on the page' };
       const control = el.id ? `#${el.id}` : 'input[type=range]';
       const min = Number(el.min || 0.5);
       const max = Number(el.max || 4);

@@ -1,17 +1,18 @@
 /**
  * The browser half of `npm run bench` (issue 5): serves the repository (with the release build
  * in www/pkg) on a local port, runs the SWEEP-120 harness (bench/index.html) and the real page
- * (www/index.html) in headless Chromium, and prints the table with PASS/MISS beside each target.
+ * (dist/index.html, or index.html at the root) in headless Chromium, and prints the table with
+ * PASS/MISS beside each target.
  *
  *   node bench/run.mjs [--runs 15] [--loads 5] [--inputs 60] [--json out.json]
  *
- * Build first (scripts/bench.sh does): `wasm-pack build crate --target web --release
- * --out-dir ../www/pkg`. Playwright comes from `playwright-core` (or `@playwright/test`) in
+ * Build first (scripts/bench.sh does): `npm run build` (wasm-pack --release into www/pkg, then
+ * dist/). Playwright comes from `playwright-core` (or `@playwright/test`) in
  * node_modules, or from the module path in $PLAYWRIGHT_CORE; the browser is /usr/bin/chromium
  * (or $CHROMIUM). The figures are printed, never asserted: the exit code says only whether the
  * benchmark ran.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { gzipSync } from 'node:zlib';
@@ -21,7 +22,12 @@ import { measurePage } from './page.mjs';
 
 /** The tree to serve: this repository, or $BENCH_ROOT (a copy with another build). */
 const ROOT = process.env.BENCH_ROOT ?? join(dirname(fileURLToPath(import.meta.url)), '..');
-const WASM = join(ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
+/**
+ * The release page: dist/ as `npm run build` leaves it (index.html, www/, www/pkg/), else the
+ * repository root, whose index.html loads the same www/ and www/pkg/.
+ */
+const PAGE_ROOT = existsSync(join(ROOT, 'dist', 'index.html')) ? join(ROOT, 'dist') : ROOT;
+const WASM = join(PAGE_ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
 
 /** The flags TOOLCHAIN.md found to work for Debian's Chromium here. */
 const CHROMIUM_ARGS = [
@@ -108,8 +114,12 @@ async function main() {
   const wasmGzip = gzipSync(wasm, { level: 9 }).length;
 
   const chromium = await chromiumLauncher();
+  // The harness imports ../www/ from bench/, so it is served from the repository; the page
+  // from its release folder, on a port of its own.
   const server = await serve(ROOT);
   const base = `http://127.0.0.1:${server.address().port}`;
+  const pageServer = PAGE_ROOT === ROOT ? server : await serve(PAGE_ROOT);
+  const pageUrl = `http://127.0.0.1:${pageServer.address().port}/index.html`;
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     args: CHROMIUM_ARGS,
@@ -118,17 +128,19 @@ async function main() {
   let p;
   try {
     h = await runHarness(browser, base, runs);
-    p = await measurePage(browser, `${base}/www/index.html`, { loads, inputs });
+    p = await measurePage(browser, pageUrl, { loads, inputs });
   } finally {
     await browser.close();
     server.close();
+    if (pageServer !== server) pageServer.close();
   }
 
   const ratio = h.baselineMs / h.oursMs;
   const accurate = (e) => e && e.error <= 1e-4;
   const rows = [
     ['SWEEP-120 wasm, worker pool (median)', `${fmt.ms(h.oursMs)} (min ${fmt.ms(h.oursMinMs)}, max ${fmt.ms(h.oursMaxMs)}; ${h.runs} runs, ${h.workers} workers)`, '≤ 25 ms', verdict(h.oursMs <= 25)],
-    ['SWEEP-120 wasm, one worker (median)', fmt.ms(h.singleMs), '', ''],
+    ['  workers busy in the engine (summed)', `${fmt.ms(h.oursBusyMs)} = ${((100 * h.oursBusyMs) / (h.oursMs * h.workers)).toFixed(0)} % of ${h.workers} × wall`, '', ''],
+    ['SWEEP-120 wasm, one worker (median)', `${fmt.ms(h.singleMs)} (busy ${fmt.ms(h.singleBusyMs)})`, '', ''],
     ['SWEEP-120 JS baseline (median)', `${fmt.ms(h.baselineMs)} (${h.baselineRuns} runs, main thread)`, '', ''],
     ['speed-up over the baseline', `${ratio.toFixed(1)}×`, '≥ 10×', verdict(ratio >= 10)],
     ['worst rel. error, wasm', fmt.err(h.oursError), '≤ 1e-4', verdict(accurate(h.oursError))],
@@ -141,7 +153,8 @@ async function main() {
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
     ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
   ];
-  console.log(`\nvibromotor browser benchmark — Chromium headless, ${h.cores} logical cores\n`);
+  const where = PAGE_ROOT === ROOT ? 'index.html at the repository root' : 'dist/index.html';
+  console.log(`\nvibromotor browser benchmark — Chromium headless, ${h.cores} logical cores; page: ${where}\n`);
   printTable(rows);
   if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip }, null, 2));
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# `npm run bench` (issue 5): builds the release page, runs the native criterion benchmark, then
-# the browser benchmark (bench/run.mjs) in headless Chromium, which prints the table.
+# `npm run bench` (issue 5): builds the release page (`npm run build`: www/pkg and dist/), runs
+# the native criterion benchmark, then the browser benchmark (bench/run.mjs) in headless
+# Chromium, which prints the table.
 #
 # Usage: scripts/bench.sh [--no-native] [bench/run.mjs options, e.g. --runs 15 --json out.json]
 #
@@ -25,8 +26,8 @@ if [ ! -x node_modules/.bin/wasm-opt ] || [ ! -d node_modules/playwright-core ];
 fi
 export PATH="$PWD/node_modules/.bin:$PATH"
 
-say "building the release page (wasm-pack --release, wasm-opt from node_modules)"
-wasm-pack build crate --target web --release --out-dir ../www/pkg >&2
+say "building the release page: scripts/build.sh (wasm-pack --release, npm's wasm-opt, dist/)"
+bash scripts/build.sh dist >&2
 
 if [ "$native" = 1 ]; then
   say "native: cargo bench --bench engine"

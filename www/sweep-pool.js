@@ -9,7 +9,8 @@
  *
  * `result` holds Float64Arrays omega, mean_v2, a_n, a_v, eta, energy_residual, periods and
  * converged (1/0), in the order of `omegas`, plus `steps` (integration steps in all) and `ms`
- * (wall time from run() to the result). A cancelled job's promise rejects with an Error named
+ * (wall time from run() to the result), and `busyMs` (the workers' time inside the engine,
+ * summed). A cancelled job's promise rejects with an Error named
  * 'AbortError'; an engine error rejects it with the engine's readable message.
  *
  * Why chunks: a low ω costs far more steps than a high one (its period is longer at the same
@@ -78,6 +79,7 @@ class Job {
     this.next = 0;
     this.done = 0;
     this.steps = 0;
+    this.busyMs = 0;
     this.result = {};
     for (const f of FIELDS) this.result[f] = new Float64Array(n);
     this.settled = false;
@@ -93,13 +95,14 @@ class Job {
   }
 
   /** Copies one chunk's packed blocks to their places in the result arrays. */
-  store(indices, data) {
+  store(indices, data, ms) {
     const m = indices.length;
     FIELDS.forEach((f, b) => {
       const out = this.result[f];
       for (let j = 0; j < m; j++) out[indices[j]] = data[b * m + j];
     });
     this.steps += data[FIELDS.length * m];
+    this.busyMs += ms;
     this.done += m;
   }
 
@@ -110,6 +113,9 @@ class Job {
     } else {
       this.result.steps = this.steps;
       this.result.ms = performance.now() - this.started;
+      // Time the workers spent inside the engine, summed: busyMs / (ms · workers) is how well
+      // the pool kept them busy.
+      this.result.busyMs = this.busyMs;
       this.resolve(this.result);
     }
   }
@@ -246,7 +252,7 @@ export class SweepPool {
         this.forget(job);
         return;
       }
-      job.store(indices, msg.data);
+      job.store(indices, msg.data, msg.ms);
       if (job.onProgress) {
         // A throwing callback must not stall the pool: report it after the bookkeeping.
         try {
