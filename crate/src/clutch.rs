@@ -246,7 +246,7 @@ impl Periodic for Clutch {
         &self,
         state: &mut ClutchState,
         sums: &mut Integrals,
-        _runs: Option<&mut Vec<(bool, u64)>>,
+        _runs: Option<&mut Vec<crate::newmark::Segment>>,
     ) {
         let t_end = state.t + 2.0 * std::f64::consts::PI / self.omega;
         for _ in 0..self.steps {
@@ -263,7 +263,12 @@ impl Periodic for Clutch {
         s.u2
     }
 
-    fn jump(&self, _before: &ClutchState, _after: &mut ClutchState, _runs: &[(bool, u64)]) -> bool {
+    fn jump(
+        &self,
+        _before: &ClutchState,
+        _after: &mut ClutchState,
+        _runs: &[crate::newmark::Segment],
+    ) -> bool {
         false
     }
 }

@@ -100,11 +100,9 @@ pub fn history(
             while done < steps {
                 let n = stride.min(steps - done);
                 match settings.switch_rule {
-                    SwitchRule::Located => {
-                        p.stepper.advance::<true>(&mut s, n, &mut sums, |_, _| {})
-                    }
+                    SwitchRule::Located => p.stepper.advance::<true>(&mut s, n, &mut sums, |_| {}),
                     SwitchRule::StepStart => {
-                        p.stepper.advance::<false>(&mut s, n, &mut sums, |_, _| {})
+                        p.stepper.advance::<false>(&mut s, n, &mut sums, |_| {})
                     }
                 }
                 done += n;

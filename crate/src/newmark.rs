@@ -85,6 +85,25 @@ impl Integrals {
     }
 }
 
+/// A piece of a run, as the steady-state solver needs it to build the period map's Jacobian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Segment {
+    /// `steps` consecutive whole steps in one mode.
+    Run {
+        /// The mode.
+        engaged: bool,
+        /// How many steps.
+        steps: u64,
+    },
+    /// One step split at θ·dt: the first part in mode `engaged`, the rest in the other.
+    Split {
+        /// The mode of the first part.
+        engaged: bool,
+        /// Where the step was split, as a fraction of dt.
+        theta: f64,
+    },
+}
+
 /// The step matrix of one mode on the state (u1, v1, a1, v2, a2), without the load.
 pub type StepMatrix = SMatrix<f64, 5, 5>;
 
@@ -202,15 +221,15 @@ impl Stepper {
     /// substeps), and the rest of the step is taken in the other mode. The coupling force
     /// λ(du1/dt − du2/dt) is zero at that instant, so the accelerations stay consistent.
     ///
-    /// Calls `mode_run(engaged, length)` once per run of consecutive steps that start in the
-    /// same mode, so that the steady-state solver can build the period map's Jacobian.
+    /// Calls `segment` for each run of whole steps in one mode and for each split step, in
+    /// order, so that the steady-state solver can build the period map's Jacobian.
     #[inline]
     pub fn advance<const LOCATED: bool>(
         &self,
         state: &mut State,
         steps: u64,
         sums: &mut Integrals,
-        mut mode_run: impl FnMut(bool, u64),
+        mut segment: impl FnMut(Segment),
     ) {
         let hd = self.half_dt;
         let mut run_mode = state.v1 > state.v2;
@@ -220,19 +239,33 @@ impl Stepper {
             let before = *state;
             let engaged = self.step(state);
             if LOCATED && (state.v1 > state.v2) != engaged {
-                self.split_step(&before, state, engaged, &mut acc);
-            } else {
-                acc.add_piece(&before, state, hd, engaged);
+                let theta = self.split_step(&before, state, engaged, &mut acc);
+                if run_len > 0 {
+                    segment(Segment::Run {
+                        engaged: run_mode,
+                        steps: run_len,
+                    });
+                    run_len = 0;
+                }
+                segment(Segment::Split { engaged, theta });
+                continue;
             }
-            if engaged != run_mode {
-                mode_run(run_mode, run_len);
-                run_mode = engaged;
+            acc.add_piece(&before, state, hd, engaged);
+            if engaged != run_mode && run_len > 0 {
+                segment(Segment::Run {
+                    engaged: run_mode,
+                    steps: run_len,
+                });
                 run_len = 0;
             }
+            run_mode = engaged;
             run_len += 1;
         }
         if run_len > 0 {
-            mode_run(run_mode, run_len);
+            segment(Segment::Run {
+                engaged: run_mode,
+                steps: run_len,
+            });
         }
         *sums = acc;
     }
@@ -240,9 +273,15 @@ impl Stepper {
     /// Redoes the step from `before` as two substeps split where the relative velocity
     /// vanishes, the first in mode `engaged`, the second in the other; `after` holds the plain
     /// step on entry (its load phase is kept, so the time grid stays exact) and the split
-    /// result on return.
+    /// result on return. Returns θ, the split point as a fraction of dt.
     #[cold]
-    fn split_step(&self, before: &State, after: &mut State, engaged: bool, acc: &mut Integrals) {
+    fn split_step(
+        &self,
+        before: &State,
+        after: &mut State,
+        engaged: bool,
+        acc: &mut Integrals,
+    ) -> f64 {
         let w = |s: &State| s.v1 - s.v2;
         // Regula falsi with the Illinois modification on θ ∈ [0, 1]: g(θ) is the relative
         // velocity after a substep of θ·dt; g(0) and g(1) lie on opposite sides of zero.
@@ -287,6 +326,16 @@ impl Stepper {
         acc.add_piece(before, &mid, 0.5 * theta * self.dt, engaged);
         acc.add_piece(&mid, &end, 0.5 * (1.0 - theta) * self.dt, !engaged);
         *after = end;
+        theta
+    }
+
+    /// The inverse of the system matrix M + h/2·Cₛ + h²/4·K of a step of size `h`, row-major.
+    fn system_inverse(&self, m: &Mode, h: f64) -> [f64; 4] {
+        let s11 = 1.0 + 0.5 * h * m.c11 + 0.25 * h * h * self.k11;
+        let s12 = 0.5 * h * m.c12;
+        let s22 = self.mu + 0.5 * h * m.c22;
+        let det = s11 * s22 - s12 * s12;
+        [s22 / det, -s12 / det, -s12 / det, s11 / det]
     }
 
     /// One Newmark step of arbitrary size `h` in the given mode, its system matrix inverted on
@@ -302,12 +351,9 @@ impl Stepper {
         let v2p = from.v2 + hd * from.a2;
         let r1 = self.amplitude * sin - m.c11 * v1p - m.c12 * v2p - self.k11 * u1p;
         let r2 = self.f2 - m.c12 * v1p - m.c22 * v2p;
-        let s11 = 1.0 + hd * m.c11 + q * self.k11;
-        let s12 = hd * m.c12;
-        let s22 = self.mu + hd * m.c22;
-        let det = s11 * s22 - s12 * s12;
-        let a1 = (s22 * r1 - s12 * r2) / det;
-        let a2 = (s11 * r2 - s12 * r1) / det;
+        let [i11, i12, i21, i22] = self.system_inverse(m, h);
+        let a1 = i11 * r1 + i12 * r2;
+        let a2 = i21 * r1 + i22 * r2;
         State {
             t,
             u1: u1p + q * a1,
@@ -321,30 +367,26 @@ impl Stepper {
         }
     }
 
-    /// The matrix that maps (u1, v1, a1, v2, a2) before one step in the given mode to the same
-    /// quantities after it, the load left out: the linear part of the affine step.
-    pub fn step_matrix(&self, engaged: bool) -> StepMatrix {
+    /// The matrix that maps (u1, v1, a1, v2, a2) before a step of size `h` in the given mode to
+    /// the same quantities after it, the load left out: the linear part of the affine step.
+    pub fn step_matrix(&self, engaged: bool, h: f64) -> StepMatrix {
         let m = &self.modes[usize::from(engaged)];
-        let (dt, hd, q) = (self.dt, self.half_dt, self.quarter_dt2);
+        let [i11, i12, i21, i22] = self.system_inverse(m, h);
+        let (hd, q) = (0.5 * h, 0.25 * h * h);
         // Predictors as rows over x = (u1, v1, a1, v2, a2).
-        let u1p = [1.0, dt, q, 0.0, 0.0];
+        let u1p = [1.0, h, q, 0.0, 0.0];
         let v1p = [0.0, 1.0, hd, 0.0, 0.0];
         let v2p = [0.0, 0.0, 0.0, 1.0, hd];
-        let mut a1 = [0.0; 5];
-        let mut a2 = [0.0; 5];
+        let mut out = StepMatrix::zeros();
         for j in 0..5 {
             let r1 = -m.c11 * v1p[j] - m.c12 * v2p[j] - self.k11 * u1p[j];
             let r2 = -m.c12 * v1p[j] - m.c22 * v2p[j];
-            a1[j] = m.i11 * r1 + m.i12 * r2;
-            a2[j] = m.i21 * r1 + m.i22 * r2;
-        }
-        let mut out = StepMatrix::zeros();
-        for j in 0..5 {
-            out[(0, j)] = u1p[j] + q * a1[j];
-            out[(1, j)] = v1p[j] + hd * a1[j];
-            out[(2, j)] = a1[j];
-            out[(3, j)] = v2p[j] + hd * a2[j];
-            out[(4, j)] = a2[j];
+            let (a1, a2) = (i11 * r1 + i12 * r2, i21 * r1 + i22 * r2);
+            out[(0, j)] = u1p[j] + q * a1;
+            out[(1, j)] = v1p[j] + hd * a1;
+            out[(2, j)] = a1;
+            out[(3, j)] = v2p[j] + hd * a2;
+            out[(4, j)] = a2;
         }
         out
     }

@@ -20,7 +20,7 @@ use nalgebra::SVector;
 use crate::characteristics::Characteristics;
 use crate::error::Error;
 use crate::model::Params;
-use crate::newmark::{Integrals, StepMatrix, Stepper};
+use crate::newmark::{Integrals, Segment, StepMatrix, Stepper};
 use crate::settings::{check_omega, Settings, SwitchRule};
 
 /// One period integrator: the penalty model or the ideal clutch.
@@ -41,7 +41,7 @@ pub(crate) trait Periodic {
         &self,
         state: &mut Self::State,
         sums: &mut Integrals,
-        runs: Option<&mut Vec<(bool, u64)>>,
+        runs: Option<&mut Vec<Segment>>,
     );
     /// (u1, du1/dt, du2/dt): the periodic part compared between boundaries.
     fn periodic_part(&self, state: &Self::State) -> [f64; 3];
@@ -49,7 +49,7 @@ pub(crate) trait Periodic {
     fn u2(&self, state: &Self::State) -> f64;
     /// Jumps from `after` (reached from `before` over one period with the given mode runs) to
     /// the fixed point of the period map; returns false where that is not possible.
-    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[(bool, u64)]) -> bool;
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> bool;
 }
 
 /// The relative change of the periodic part between two boundaries, each component against
@@ -219,25 +219,25 @@ impl Periodic for Penalty {
         &self,
         state: &mut Self::State,
         sums: &mut Integrals,
-        runs: Option<&mut Vec<(bool, u64)>>,
+        runs: Option<&mut Vec<Segment>>,
     ) {
         let t_end = state.t + 2.0 * std::f64::consts::PI / self.stepper.omega;
         match (runs, self.rule) {
             (Some(r), SwitchRule::Located) => {
                 self.stepper
-                    .advance::<true>(state, self.steps, sums, |m, l| r.push((m, l)))
+                    .advance::<true>(state, self.steps, sums, |seg| r.push(seg))
             }
             (Some(r), SwitchRule::StepStart) => {
                 self.stepper
-                    .advance::<false>(state, self.steps, sums, |m, l| r.push((m, l)))
+                    .advance::<false>(state, self.steps, sums, |seg| r.push(seg))
             }
             (None, SwitchRule::Located) => {
                 self.stepper
-                    .advance::<true>(state, self.steps, sums, |_, _| {})
+                    .advance::<true>(state, self.steps, sums, |_| {})
             }
             (None, SwitchRule::StepStart) => {
                 self.stepper
-                    .advance::<false>(state, self.steps, sums, |_, _| {})
+                    .advance::<false>(state, self.steps, sums, |_| {})
             }
         }
         // Whole periods keep the load phase at zero; resetting it removes the recurrence's drift.
@@ -254,15 +254,23 @@ impl Periodic for Penalty {
         s.u2
     }
 
-    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[(bool, u64)]) -> bool {
-        let matrices = [
-            self.stepper.step_matrix(false),
-            self.stepper.step_matrix(true),
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> bool {
+        let dt = self.stepper.dt;
+        let whole = [
+            self.stepper.step_matrix(false, dt),
+            self.stepper.step_matrix(true, dt),
         ];
+        // A split step is the product of its two substeps, θ held fixed: the coupling force is
+        // zero at the split, so moving θ changes the end state only to second order.
         let phi = runs
             .iter()
-            .fold(StepMatrix::identity(), |acc, &(mode, len)| {
-                power(&matrices[usize::from(mode)], len) * acc
+            .fold(StepMatrix::identity(), |acc, seg| match *seg {
+                Segment::Run { engaged, steps } => power(&whole[usize::from(engaged)], steps) * acc,
+                Segment::Split { engaged, theta } => {
+                    self.stepper.step_matrix(!engaged, (1.0 - theta) * dt)
+                        * self.stepper.step_matrix(engaged, theta * dt)
+                        * acc
+                }
             });
         let x0 = dynamic_part(before);
         let x1 = dynamic_part(after);
