@@ -179,11 +179,7 @@ fn warm_start_sweep_agrees_with_cold_sweep() {
         ..Settings::default()
     };
     let warm = vibromotor::sweep_omegas(&paper(), &omegas, &warm_settings).unwrap();
-    for i in 0..omegas.len() {
-        assert!(
-            (warm.eta[i] / cold.eta[i] - 1.0).abs() < 1e-7,
-            "ω = {}",
-            omegas[i]
-        );
+    for (i, omega) in omegas.iter().enumerate() {
+        assert!((warm.eta[i] / cold.eta[i] - 1.0).abs() < 1e-7, "ω = {omega}");
     }
 }
