@@ -180,6 +180,9 @@ fn warm_start_sweep_agrees_with_cold_sweep() {
     };
     let warm = vibromotor::sweep_omegas(&paper(), &omegas, &warm_settings).unwrap();
     for (i, omega) in omegas.iter().enumerate() {
-        assert!((warm.eta[i] / cold.eta[i] - 1.0).abs() < 1e-7, "ω = {omega}");
+        assert!(
+            (warm.eta[i] / cold.eta[i] - 1.0).abs() < 1e-7,
+            "ω = {omega}"
+        );
     }
 }
