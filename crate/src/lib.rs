@@ -6,6 +6,8 @@
 //! The physics modules know nothing of the web; the WebAssembly bindings live in `wasm`.
 
 pub mod characteristics;
+#[cfg(target_arch = "wasm32")]
+pub mod charts;
 pub mod clutch;
 pub mod error;
 pub mod history;
@@ -15,6 +17,8 @@ pub mod newmark;
 pub mod settings;
 pub mod steady;
 pub mod sweep;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use characteristics::Characteristics;
 pub use error::Error;

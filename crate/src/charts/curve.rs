@@ -1,0 +1,215 @@
+//! A characteristic of motion against ω, as in the paper's Fig. 3–6, with a marker at the
+//! current ω and its value printed.
+
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::JsValue;
+use web_sys::HtmlCanvasElement;
+
+use super::{
+    backend, finite_runs, js_err, padded_range, tick_in, value, Theme, MARKER, OVERLAY, PRIMARY,
+};
+
+/// Which characteristic a curve shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Mean du2/dt, eq. (8), Fig. 3.
+    MeanV2,
+    /// Useful work A_n, eq. (10), Fig. 4.
+    An,
+    /// Work of the driving force A_v, eq. (11), Fig. 5.
+    Av,
+    /// Coefficient of useful operation η, eq. (12), Fig. 6.
+    Eta,
+}
+
+impl Kind {
+    /// Parses the names the page uses: "mean_v2", "a_n", "a_v", "eta" (the Characteristics
+    /// field names).
+    pub fn parse(name: &str) -> Result<Self, JsValue> {
+        match name {
+            "mean_v2" => Ok(Self::MeanV2),
+            "a_n" => Ok(Self::An),
+            "a_v" => Ok(Self::Av),
+            "eta" => Ok(Self::Eta),
+            other => Err(JsValue::from_str(&format!(
+                "unknown curve kind {other:?}; expected mean_v2, a_n, a_v or eta"
+            ))),
+        }
+    }
+
+    /// The caption, saying what the symbol means.
+    pub fn title(self) -> &'static str {
+        match self {
+            Self::MeanV2 => "Mean du2/dt — drift velocity of mass 2 (eq. 8)",
+            Self::An => "A_n — useful work per period (eq. 10)",
+            Self::Av => "A_v — work of the drive per period (eq. 11)",
+            Self::Eta => "η = A_n / A_v — efficiency, coefficient of useful operation (eq. 12)",
+        }
+    }
+
+    /// The symbol used on the axis and in the marker's read-out.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Self::MeanV2 => "mean du2/dt",
+            Self::An => "A_n",
+            Self::Av => "A_v",
+            Self::Eta => "η",
+        }
+    }
+}
+
+/// Everything one characteristic curve shows.
+#[derive(Debug, Clone, Copy)]
+pub struct Curve<'a> {
+    /// The characteristic.
+    pub kind: Kind,
+    /// The ω of the sweep.
+    pub omegas: &'a [f64],
+    /// The selected model's values at those ω.
+    pub values: &'a [f64],
+    /// The overlaid model's values at the same ω, with the legend names of both.
+    pub overlay: Option<(&'a [f64], &'a str, &'a str)>,
+    /// Logarithmic ω axis.
+    pub log_x: bool,
+    /// The current ω with the characteristic's value there (and the overlay's, if any).
+    pub marker: Option<(f64, f64, Option<f64>)>,
+}
+
+/// Draws one characteristic curve on `canvas`.
+pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
+    let theme = Theme::for_canvas(&canvas);
+    let root = backend(canvas)?.into_drawing_area();
+    root.fill(&WHITE).map_err(js_err)?;
+    let finite = |v: &f64| v.is_finite() && *v > 0.0;
+    let mut lo = curve
+        .omegas
+        .iter()
+        .copied()
+        .filter(finite)
+        .fold(f64::INFINITY, f64::min);
+    let mut hi = curve
+        .omegas
+        .iter()
+        .copied()
+        .filter(finite)
+        .fold(0.0, f64::max);
+    if !lo.is_finite() {
+        // No sweep yet: centre the axis on the marker so it still shows.
+        let w = curve.marker.map_or(1.0, |m| m.0);
+        (lo, hi) = (w / 2.0, w * 2.0);
+    }
+    if hi <= lo {
+        (lo, hi) = (lo * 0.9, hi * 1.1);
+    }
+    let mut ys: Vec<f64> = curve.values.to_vec();
+    if let Some((o, _, _)) = curve.overlay {
+        ys.extend_from_slice(o);
+    }
+    if let Some((_, v, o)) = curve.marker {
+        ys.push(v);
+        ys.extend(o);
+    }
+    let (y0, y1) = padded_range(ys);
+    let mut builder = ChartBuilder::on(&root);
+    builder
+        .margin(theme.px(8.0))
+        .caption(curve.kind.title(), theme.font(17.0))
+        .x_label_area_size(theme.px(40.0))
+        .y_label_area_size(theme.px(70.0));
+    if curve.log_x {
+        let cc = builder
+            .build_cartesian_2d((lo..hi).log_scale(), y0..y1)
+            .map_err(js_err)?;
+        draw_on(cc, curve, theme, (lo, hi))?;
+    } else {
+        let cc = builder.build_cartesian_2d(lo..hi, y0..y1).map_err(js_err)?;
+        draw_on(cc, curve, theme, (lo, hi))?;
+    }
+    root.present().map_err(js_err)
+}
+
+/// Draws the mesh, the curves and the marker into a chart whose ω axis is linear or
+/// logarithmic (`X`).
+fn draw_on<X>(
+    mut cc: ChartContext<'_, CanvasBackend, Cartesian2d<X, RangedCoordf64>>,
+    curve: &Curve,
+    theme: Theme,
+    (lo, hi): (f64, f64),
+) -> Result<(), JsValue>
+where
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    X: AsRangedCoord<CoordDescType = X, Value = f64>,
+{
+    let (y0, y1) = (cc.y_range().start, cc.y_range().end);
+    cc.configure_mesh()
+        .x_desc("ω (excitation frequency)")
+        .y_desc(curve.kind.symbol())
+        .label_style(theme.font(14.0))
+        .axis_desc_style(theme.font(15.0))
+        .x_labels(8)
+        .y_labels(6)
+        .x_label_formatter(&|v| tick_in(*v, hi - lo))
+        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(js_err)?;
+    let width = theme.px(2.5);
+    if let Some((o, _, _)) = curve.overlay {
+        for run in finite_runs(curve.omegas, o) {
+            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(width)))
+                .map_err(js_err)?;
+        }
+    }
+    for run in finite_runs(curve.omegas, curve.values) {
+        cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(width)))
+            .map_err(js_err)?;
+    }
+    if let Some((w, v, o)) = curve.marker {
+        if (lo..=hi).contains(&w) {
+            cc.draw_series(std::iter::once(PathElement::new(
+                [(w, y0), (w, y1)],
+                MARKER.mix(0.6).stroke_width(theme.px(1.5)),
+            )))
+            .map_err(js_err)?;
+            let dot = theme.px(5.0);
+            let points = std::iter::once((v, PRIMARY)).chain(o.map(|o| (o, OVERLAY)));
+            cc.draw_series(
+                points
+                    .filter(|(y, _)| y.is_finite())
+                    .map(|(y, c)| Circle::new((w, y), dot, c.filled())),
+            )
+            .map_err(js_err)?;
+        }
+        // The current values, printed in the top-left corner of the plot area.
+        let mut text = format!("ω = {}: {} = {}", value(w), curve.kind.symbol(), value(v));
+        if let (Some(o), Some((_, _, name))) = (o, curve.overlay) {
+            text.push_str(&format!("  ({name}: {})", value(o)));
+        }
+        let offset = (theme.px(6.0) as i32, theme.px(4.0) as i32);
+        let label =
+            EmptyElement::at((lo, y1)) + Text::new(text, offset, theme.font(15.0).color(&MARKER));
+        cc.plotting_area().draw(&label).map_err(js_err)?;
+    }
+    if let Some((_, primary_name, overlay_name)) = curve.overlay {
+        let a = cc
+            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+            .map_err(js_err)?;
+        a.label(primary_name)
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], PRIMARY.stroke_width(3)));
+        cc.draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+            .map_err(js_err)?
+            .label(overlay_name)
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], OVERLAY.stroke_width(3)));
+        cc.configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .label_font(theme.font(13.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .draw()
+            .map_err(js_err)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,159 @@
+//! One time-history chart, as in the paper's Fig. 1–2: a quantity against t, with the intervals
+//! in which the coupling is engaged shaded, and optionally a second model's curve overlaid.
+
+use plotters::prelude::*;
+use wasm_bindgen::JsValue;
+use web_sys::HtmlCanvasElement;
+
+use super::{
+    backend, finite_runs, js_err, padded_range, tick_in, Theme, ENGAGED, OVERLAY, PRIMARY,
+};
+
+/// A series sampled at times `t`.
+#[derive(Debug, Clone, Copy)]
+pub struct Series<'a> {
+    /// Sample times.
+    pub t: &'a [f64],
+    /// Values at those times.
+    pub y: &'a [f64],
+}
+
+/// Everything one time-history chart shows.
+#[derive(Debug, Clone, Copy)]
+pub struct TimeChart<'a> {
+    /// The caption, saying what the symbol means, e.g. "u1 — displacement of mass 1".
+    pub title: &'a str,
+    /// The short y-axis label, e.g. "u1".
+    pub y_desc: &'a str,
+    /// The selected model's series.
+    pub primary: Series<'a>,
+    /// Whether the coupling is engaged at each sample of the primary series.
+    pub engaged: &'a [bool],
+    /// The overlaid model's series, with the legend names of both, when overlaying.
+    pub overlay: Option<(Series<'a>, &'a str, &'a str)>,
+    /// The time window shown, [from, to].
+    pub window: (f64, f64),
+}
+
+/// Index range of the samples inside the window, with one sample either side so the line runs
+/// to the frame.
+fn window_indices(t: &[f64], from: f64, to: f64) -> std::ops::Range<usize> {
+    let start = t.partition_point(|&x| x < from).saturating_sub(1);
+    let end = (t.partition_point(|&x| x <= to) + 1).min(t.len());
+    start..end.max(start)
+}
+
+/// Time intervals in which `engaged` holds, each from its first engaged sample to the next
+/// sample (the coupling state is known only at the samples).
+fn engaged_intervals(
+    t: &[f64],
+    engaged: &[bool],
+    range: std::ops::Range<usize>,
+) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for i in range {
+        if !engaged.get(i).copied().unwrap_or(false) {
+            continue;
+        }
+        let a = t[i];
+        let b = t.get(i + 1).copied().unwrap_or(a);
+        match out.last_mut() {
+            // Consecutive engaged samples merge into one interval, which keeps the number of
+            // rectangles small.
+            Some(last) if last.1 == a => last.1 = b,
+            _ => out.push((a, b)),
+        }
+    }
+    out
+}
+
+/// Draws one time-history chart on `canvas`.
+pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue> {
+    let theme = Theme::for_canvas(&canvas);
+    let root = backend(canvas)?.into_drawing_area();
+    root.fill(&WHITE).map_err(js_err)?;
+    let (from, to) = chart.window;
+    let (from, to) = if to > from {
+        (from, to)
+    } else {
+        (from, from + 1.0)
+    };
+    let p = chart.primary;
+    let pr = window_indices(p.t, from, to);
+    let mut ys: Vec<f64> = p.y[pr.clone()].to_vec();
+    let or = chart.overlay.map(|(o, _, _)| window_indices(o.t, from, to));
+    if let (Some((o, _, _)), Some(r)) = (chart.overlay, or.clone()) {
+        ys.extend_from_slice(&o.y[r]);
+    }
+    let (y0, y1) = padded_range(ys);
+
+    let mut cc = ChartBuilder::on(&root)
+        .margin(theme.px(6.0))
+        .caption(chart.title, theme.font(17.0))
+        .x_label_area_size(theme.px(40.0))
+        .y_label_area_size(theme.px(64.0))
+        .build_cartesian_2d(from..to, y0..y1)
+        .map_err(js_err)?;
+
+    // The shading goes first so the curves stay on top of it.
+    let shade = ENGAGED.mix(0.22).filled();
+    cc.draw_series(
+        engaged_intervals(p.t, chart.engaged, pr.clone())
+            .into_iter()
+            .map(|(a, b)| Rectangle::new([(a.max(from), y0), (b.min(to), y1)], shade)),
+    )
+    .map_err(js_err)?;
+
+    cc.configure_mesh()
+        .x_desc("t")
+        .y_desc(chart.y_desc)
+        .label_style(theme.font(14.0))
+        .axis_desc_style(theme.font(15.0))
+        .x_labels(8)
+        .y_labels(5)
+        .x_label_formatter(&|v| tick_in(*v, to - from))
+        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(js_err)?;
+
+    let width = theme.px(2.0);
+    let mut legend = None;
+    if let (Some((o, primary_name, overlay_name)), Some(r)) = (chart.overlay, or) {
+        for run in finite_runs(&o.t[r.clone()], &o.y[r.clone()]) {
+            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(width)))
+                .map_err(js_err)?;
+        }
+        legend = Some((primary_name, overlay_name));
+    }
+    for (k, run) in finite_runs(&p.t[pr.clone()], &p.y[pr])
+        .into_iter()
+        .enumerate()
+    {
+        let s = cc
+            .draw_series(LineSeries::new(run, PRIMARY.stroke_width(width)))
+            .map_err(js_err)?;
+        if k == 0 {
+            if let Some((name, _)) = legend {
+                s.label(name).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], PRIMARY.stroke_width(3))
+                });
+            }
+        }
+    }
+    if let Some((_, overlay_name)) = legend {
+        // An empty series carries the overlay's legend entry.
+        cc.draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), OVERLAY))
+            .map_err(js_err)?
+            .label(overlay_name)
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], OVERLAY.stroke_width(3)));
+        cc.configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(theme.font(13.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .draw()
+            .map_err(js_err)?;
+    }
+    root.present().map_err(js_err)
+}

@@ -1,0 +1,102 @@
+//! The phase portrait of mass 1: du1/dt against u1. The whole run is drawn thin and pale, the
+//! last simulated period bold, so the orbit the motion settles on stands out from the transient.
+
+use plotters::prelude::*;
+use wasm_bindgen::JsValue;
+use web_sys::HtmlCanvasElement;
+
+use super::{backend, finite_runs, js_err, padded_range, tick_in, Theme, OVERLAY, PRIMARY};
+
+/// One model's trajectory in the phase plane.
+#[derive(Debug, Clone, Copy)]
+pub struct Orbit<'a> {
+    /// Sample times.
+    pub t: &'a [f64],
+    /// u1 at the samples.
+    pub u1: &'a [f64],
+    /// du1/dt at the samples.
+    pub v1: &'a [f64],
+    /// Legend name of the model.
+    pub name: &'a str,
+}
+
+/// Draws the phase portrait of `primary` (and `overlay`, when given) on `canvas`; `period` is
+/// the excitation period 2π/ω, whose last occurrence in the run is drawn bold.
+pub fn draw(
+    canvas: HtmlCanvasElement,
+    primary: Orbit,
+    overlay: Option<Orbit>,
+    period: f64,
+) -> Result<(), JsValue> {
+    let theme = Theme::for_canvas(&canvas);
+    let root = backend(canvas)?.into_drawing_area();
+    root.fill(&WHITE).map_err(js_err)?;
+    let orbits: Vec<(Orbit, RGBColor)> = std::iter::once((primary, PRIMARY))
+        .chain(overlay.map(|o| (o, OVERLAY)))
+        .collect();
+    let (x0, x1) = padded_range(orbits.iter().flat_map(|(o, _)| o.u1.iter().copied()));
+    let (y0, y1) = padded_range(orbits.iter().flat_map(|(o, _)| o.v1.iter().copied()));
+
+    let mut cc = ChartBuilder::on(&root)
+        .margin(theme.px(6.0))
+        .caption(
+            "Phase portrait of mass 1 (bold: the last period)",
+            theme.font(17.0),
+        )
+        .x_label_area_size(theme.px(40.0))
+        .y_label_area_size(theme.px(64.0))
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(js_err)?;
+    cc.configure_mesh()
+        .x_desc("u1 (displacement of mass 1)")
+        .y_desc("du1/dt (velocity of mass 1)")
+        .label_style(theme.font(14.0))
+        .axis_desc_style(theme.font(15.0))
+        .x_labels(6)
+        .y_labels(6)
+        .x_label_formatter(&|v| tick_in(*v, x1 - x0))
+        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(js_err)?;
+
+    for (orbit, colour) in &orbits {
+        let colour = *colour;
+        let n = orbit.t.len().min(orbit.u1.len()).min(orbit.v1.len());
+        if n == 0 {
+            continue;
+        }
+        let t_end = orbit.t[n - 1];
+        // The last period starts at the first sample at or after t_end − T.
+        let last = orbit.t[..n].partition_point(|&t| t < t_end - period);
+        for run in finite_runs(&orbit.u1[..=last.min(n - 1)], &orbit.v1[..=last.min(n - 1)]) {
+            cc.draw_series(LineSeries::new(
+                run,
+                colour.mix(0.35).stroke_width(theme.px(1.0)),
+            ))
+            .map_err(js_err)?;
+        }
+        let mut first = true;
+        for run in finite_runs(&orbit.u1[last..n], &orbit.v1[last..n]) {
+            let s = cc
+                .draw_series(LineSeries::new(run, colour.stroke_width(theme.px(3.0))))
+                .map_err(js_err)?;
+            if first && overlay.is_some() {
+                s.label(orbit.name).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(3))
+                });
+            }
+            first = false;
+        }
+    }
+    if overlay.is_some() {
+        cc.configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(theme.font(13.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(180, 180, 180))
+            .draw()
+            .map_err(js_err)?;
+    }
+    root.present().map_err(js_err)
+}

@@ -1,0 +1,159 @@
+/**
+ * Builds the control panel: for every numeric control a label saying what the symbol means, a
+ * slider, a numeric field, a reset button and an inline message region (role="alert"), all
+ * with stable ids (`slider-<name>`, `param-<name>`, `reset-<name>`, `msg-<name>`).
+ *
+ * The panel reports edits and shows what it is told; deciding whether a value is acceptable is
+ * left to the caller (which asks the engine), so no rule of the model is repeated here.
+ */
+import { CONTROLS, GROUPS } from './defs.js';
+import { parseNumber } from './state.js';
+
+/** Slider positions: fine enough for smooth dragging, coarse enough for arrow keys. */
+const STEPS = 1000;
+
+/** The slider position of a value, clamped to the slider's range. */
+export function toPosition(c, v) {
+  const clamp = (p) => Math.min(STEPS, Math.max(0, Math.round(p)));
+  switch (c.scale) {
+    case 'log':
+    case 'logint':
+      return clamp((STEPS * Math.log(Math.max(v, c.min) / c.min)) / Math.log(c.max / c.min));
+    case 'log0':
+      // Position 0 is exactly 0; positions 1…STEPS span min…max logarithmically.
+      if (v <= 0) return 0;
+      return Math.max(1, clamp(1 + ((STEPS - 1) * Math.log(Math.max(v, c.min) / c.min)) / Math.log(c.max / c.min)));
+    default:
+      return clamp((STEPS * (v - c.min)) / (c.max - c.min));
+  }
+}
+
+/** The value of a slider position, rounded to three significant digits so that the field
+ * shows exactly the value in effect. */
+export function fromPosition(c, p) {
+  let v;
+  switch (c.scale) {
+    case 'log':
+    case 'logint':
+      v = c.min * Math.exp((p / STEPS) * Math.log(c.max / c.min));
+      break;
+    case 'log0':
+      v = p <= 0 ? 0 : c.min * Math.exp(((p - 1) / (STEPS - 1)) * Math.log(c.max / c.min));
+      break;
+    default:
+      v = c.min + (p / STEPS) * (c.max - c.min);
+  }
+  if (c.scale === 'int' || c.scale === 'logint') return Math.round(v);
+  if (Math.abs(v) < 1e-9 * (c.max - c.min)) return 0;
+  return Number(v.toPrecision(3));
+}
+
+/** Creates an element with attributes and children. */
+export function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v;
+    else if (k === 'text') e.textContent = v;
+    else if (k.startsWith('on')) e.addEventListener(k.slice(2), v);
+    else e.setAttribute(k, v);
+  }
+  for (const c of children) if (c != null) e.append(c);
+  return e;
+}
+
+/** A field's text for a value: the full-precision number, so nothing is lost. */
+export function fieldText(v) {
+  return String(v);
+}
+
+/**
+ * Builds the panel inside `root`. `extras[group]` are nodes appended to that group's fieldset
+ * (checkboxes and selects the caller owns). `onEdit(name, value, raw)` receives a slider's
+ * value or a field's parsed number (null when it is not a number) with the text typed;
+ * `onReset(name)` a reset button's press.
+ */
+export function buildControls(root, defaults, { onEdit, onReset, extras = {} }) {
+  const rows = new Map();
+  for (const [group, legend] of GROUPS) {
+    const fs = el('fieldset', { class: 'group', id: `group-${group}` }, el('legend', { text: legend }));
+    for (const c of CONTROLS.filter((c) => c.group === group)) {
+      const id = `param-${c.name}`;
+      const msgId = `msg-${c.name}`;
+      const slider = el('input', {
+        type: 'range',
+        id: `slider-${c.name}`,
+        min: '0',
+        max: String(STEPS),
+        step: '1',
+        'aria-label': `${c.sym}, ${c.label} (slider)`,
+        'aria-controls': id,
+      });
+      const field = el('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        id,
+        class: 'num',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'aria-describedby': msgId,
+      });
+      const reset = el('button', {
+        type: 'button',
+        class: 'reset',
+        id: `reset-${c.name}`,
+        title: `Reset ${c.sym} to ${defaults[c.name]}`,
+        'aria-label': `Reset ${c.sym} to ${defaults[c.name]}`,
+        text: '↺',
+      });
+      const msg = el('div', { class: 'msg', id: msgId, role: 'alert', 'aria-live': 'assertive' });
+      const label = el(
+        'label',
+        { for: id },
+        el('span', { class: 'sym', text: c.sym }),
+        el('span', { class: 'meaning', text: c.label }),
+      );
+      const row = el('div', { class: 'ctl', id: `ctl-${c.name}` }, label, el('div', { class: 'inputs' }, slider, field, reset), msg);
+      slider.addEventListener('input', () => onEdit(c.name, fromPosition(c, Number(slider.value)), null));
+      field.addEventListener('input', () => onEdit(c.name, parseNumber(field.value), field.value));
+      // Enter in a field applies it like any edit; Escape restores the value in effect.
+      field.addEventListener('keydown', (ev) => {
+        if (ev.key === 'Escape') onEdit(c.name, undefined, null);
+      });
+      reset.addEventListener('click', () => onReset(c.name));
+      rows.set(c.name, { c, slider, field, msg, row });
+      fs.append(row);
+    }
+    for (const node of extras[group] ?? []) fs.append(node);
+    root.append(fs);
+  }
+
+  return {
+    /** Shows `v` in the field (unless the user is typing there) and on the slider. */
+    show(name, v, { keepField = false } = {}) {
+      const r = rows.get(name);
+      if (!r) return;
+      r.slider.value = String(toPosition(r.c, v));
+      if (!keepField) r.field.value = fieldText(v);
+    },
+    /** Shows an inline message for a control (empty to clear). */
+    message(name, text) {
+      const r = rows.get(name);
+      if (!r) return;
+      r.msg.textContent = text;
+      r.row.classList.toggle('invalid', Boolean(text));
+      r.field.setAttribute('aria-invalid', text ? 'true' : 'false');
+    },
+    /** Enables or disables a control's slider and field. */
+    enable(name, on) {
+      const r = rows.get(name);
+      if (!r) return;
+      r.slider.disabled = !on;
+      r.field.disabled = !on;
+      r.row.classList.toggle('disabled', !on);
+    },
+    /** The field element of a control. */
+    field(name) {
+      return rows.get(name)?.field;
+    },
+  };
+}

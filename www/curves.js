@@ -1,0 +1,139 @@
+/**
+ * The characteristic curves against ω (the paper's Fig. 3–6), computed off the main thread by
+ * the worker pool: a coarse grid first so something shows at once, then the refined grid. A
+ * newer request cancels the older one, so only the latest parameters are ever computed.
+ */
+import { SweepPool, FIELDS } from './sweep-pool.js';
+
+/** `points` values of ω from `min` to `max`, evenly spaced on a log or a linear scale. */
+export function omegaGrid(min, max, points, log) {
+  const out = new Float64Array(points);
+  for (let i = 0; i < points; i++) {
+    const f = points === 1 ? 0 : i / (points - 1);
+    out[i] = log ? Math.exp(Math.log(min) + f * Math.log(max / min)) : min + f * (max - min);
+  }
+  return out;
+}
+
+/**
+ * A stand-in for the pool when Web Workers cannot start: the same interface, computing small
+ * chunks on the main thread between frames so the page stays responsive.
+ */
+class MainThreadPool {
+  constructor(sweepPacked) {
+    this.sweepPacked = sweepPacked;
+    this.ready = Promise.resolve();
+  }
+
+  run({ params, settings, omegas, onProgress }) {
+    let cancelled = false;
+    const n = omegas.length;
+    const result = {};
+    for (const f of FIELDS) result[f] = new Float64Array(n);
+    const promise = new Promise((resolve, reject) => {
+      let i = 0;
+      const step = () => {
+        if (cancelled) {
+          const err = new Error('the sweep was cancelled');
+          err.name = 'AbortError';
+          reject(err);
+          return;
+        }
+        try {
+          const chunk = omegas.slice(i, i + 4);
+          const data = this.sweepPacked(params, settings, chunk);
+          const m = chunk.length;
+          FIELDS.forEach((f, b) => result[f].set(data.subarray(b * m, (b + 1) * m), i));
+          i += m;
+          onProgress?.(i, n);
+        } catch (err) {
+          reject(err instanceof Error ? err : new Error(String(err)));
+          return;
+        }
+        if (i >= n) resolve(result);
+        else setTimeout(step, 0);
+      };
+      setTimeout(step, 0);
+    });
+    return { promise, cancel: () => (cancelled = true) };
+  }
+}
+
+/** Runs the sweeps for the page and keeps the latest finished curves. */
+export class Curves {
+  /**
+   * @param {object} hooks  onResult(curves), onState(state, text, fraction), onError(message);
+   *                        `sweepPacked` is the engine's function for the main-thread fallback.
+   */
+  constructor({ onResult, onState, onError, sweepPacked }) {
+    this.hooks = { onResult, onState, onError };
+    this.generation = 0;
+    this.jobs = [];
+    this.latest = null;
+    this.fallback = new MainThreadPool(sweepPacked);
+    try {
+      this.pool = new SweepPool({});
+      this.ready = this.pool.ready.catch((err) => {
+        onError(`Web Workers could not start (${err.message}); the curves are computed on the page instead, more slowly.`);
+        this.pool = this.fallback;
+      });
+    } catch (err) {
+      this.pool = this.fallback;
+      this.ready = Promise.resolve();
+    }
+  }
+
+  /** Cancels whatever is running. */
+  cancel() {
+    for (const job of this.jobs) job.cancel();
+    this.jobs = [];
+  }
+
+  /**
+   * Starts computing the curves for `request` = { params, settings: [primary, overlay?],
+   * min, max, points, log, coarse }, cancelling any older request.
+   */
+  async start(request) {
+    this.cancel();
+    const generation = ++this.generation;
+    const current = () => generation === this.generation;
+    await this.ready;
+    if (!current()) return;
+    const stages = [
+      ['coarse', Math.min(request.coarse, request.points)],
+      ['refined', request.points],
+    ];
+    try {
+      for (const [stage, points] of stages) {
+        if (stage === 'refined' && points <= request.coarse) break;
+        const omegas = omegaGrid(request.min, request.max, points, request.log);
+        const done = request.settings.map(() => 0);
+        const total = omegas.length * request.settings.length;
+        this.hooks.onState('running', `computing the ${stage} curves: 0 of ${total} points`, 0);
+        this.jobs = request.settings.map((settings, k) =>
+          this.pool.run({
+            params: request.params,
+            settings,
+            omegas,
+            onProgress: (d) => {
+              done[k] = d;
+              const sum = done.reduce((a, b) => a + b, 0);
+              if (current()) this.hooks.onState('running', `computing the ${stage} curves: ${sum} of ${total} points`, sum / total);
+            },
+          }),
+        );
+        const results = await Promise.all(this.jobs.map((j) => j.promise));
+        if (!current()) return;
+        this.latest = { omegas, primary: results[0], overlay: results[1] ?? null, stage, log: request.log };
+        this.hooks.onResult(this.latest);
+      }
+      const ms = this.latest?.primary?.ms;
+      this.hooks.onState('done', `${this.latest.omegas.length} points${ms ? ` in ${Math.round(ms)} ms` : ''}`, 1);
+    } catch (err) {
+      if (err?.name === 'AbortError' || !current()) return;
+      this.cancel();
+      this.hooks.onState('error', 'the curves could not be computed', 0);
+      this.hooks.onError(err?.message ?? String(err));
+    }
+  }
+}

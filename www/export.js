@@ -1,0 +1,72 @@
+/**
+ * Exports: CSV of the current time history and of the curves, and a PNG of any chart.
+ * Numbers are written with String(x), the shortest text that reads back as the same double.
+ */
+import { FIELDS } from './sweep-pool.js';
+
+/** Offers `blob` as a download named `name`. */
+export function download(name, blob) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** Splits a packed history (six blocks of n) into named columns. */
+function columns(series, suffix) {
+  const n = series.length / 6;
+  const names = ['t', 'u1', 'u2', 'v1', 'v2', 'engaged'];
+  return names.map((name, k) => [name + suffix, series.subarray(k * n, (k + 1) * n)]);
+}
+
+/**
+ * The time history as CSV text: t, u1, u2, du1/dt, du2/dt, engaged, and the overlaid model's
+ * columns (suffixed with its name) when there is one. `header` lines (state, units) come first
+ * as comments.
+ */
+export function historyCsv(series, overlay, { header = [], overlayName = 'clutch' } = {}) {
+  const cols = columns(series, '');
+  if (overlay && overlay.length === series.length) {
+    cols.push(...columns(overlay, `_${overlayName}`).filter(([name]) => !name.startsWith('t_')));
+  }
+  const n = cols[0][1].length;
+  const lines = header.map((h) => `# ${h}`);
+  lines.push(cols.map(([name]) => name).join(','));
+  for (let i = 0; i < n; i++) lines.push(cols.map(([, c]) => String(c[i])).join(','));
+  return lines.join('\n') + '\n';
+}
+
+/** The curves as CSV text, one row per ω and model. */
+export function sweepCsv(curves, names, { header = [] } = {}) {
+  const lines = header.map((h) => `# ${h}`);
+  lines.push(['model', ...FIELDS].join(','));
+  const results = [[names[0], curves.primary]];
+  if (curves.overlay) results.push([names[1], curves.overlay]);
+  for (const [model, r] of results) {
+    for (let i = 0; i < r.omega.length; i++) {
+      lines.push([model, ...FIELDS.map((f) => String(r[f][i]))].join(','));
+    }
+  }
+  return lines.join('\n') + '\n';
+}
+
+/** Adds a "Save PNG" button (id `png-<canvas id>`) to the container of each canvas. */
+export function addPngButtons(canvases, prefix = 'vibromotor') {
+  for (const canvas of canvases) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'png';
+    button.id = `png-${canvas.id}`;
+    button.textContent = 'PNG';
+    button.setAttribute('aria-label', `Save the chart ${canvas.getAttribute('aria-label')} as PNG`);
+    button.title = `Save this chart (${canvas.getAttribute('aria-label')}) as a PNG image`;
+    button.addEventListener('click', () => {
+      canvas.toBlob((blob) => blob && download(`${prefix}-${canvas.id.replace(/^chart-/, '')}.png`, blob), 'image/png');
+    });
+    canvas.parentElement.append(button);
+  }
+}

@@ -1,0 +1,426 @@
+/**
+ * The page: wires the controls to the engine's Simulator handle, owns the render loop
+ * (requestAnimationFrame), and hands canvases to Rust for drawing. Every number shown comes
+ * from the engine; this file only decides what to ask for and where to put the answer.
+ *
+ * Flow of an edit: a control reports a value → `attempt` pushes the candidate state into the
+ * Simulator and runs it (history and characteristics at the current ω) → on success the
+ * state is kept and the charts are marked for redraw in the next frame; on a refusal the
+ * previous state is pushed back and the engine's message is shown at the field.
+ */
+import init, * as wasm from './pkg/vibromotor.js';
+import { CONTROLS, COARSE_POINTS, control } from './defs.js';
+import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash } from './state.js';
+import { buildControls, el } from './controls.js';
+import { Curves } from './curves.js';
+import { Schematic } from './schematic.js';
+import { addPngButtons, download, historyCsv, sweepCsv } from './export.js';
+import { showReadouts, showWarnings, modelNames } from './readouts.js';
+
+const $ = (id) => document.getElementById(id);
+const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
+const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n', a_v: 'chart-a-v' };
+/** Fields whose change leaves the curves as they are (they depend on neither). */
+const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
+
+/** The text of anything thrown: the engine throws Errors; a worker may send strings. */
+const messageOf = (e) => (typeof e === 'string' ? e : e?.message ?? String(e));
+
+/** Shows a message that replaces the page when the engine cannot even load. */
+function fatal(text) {
+  const box = $('fatal');
+  box.hidden = false;
+  box.textContent = text;
+}
+
+/** Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio. */
+function fit(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+    return true;
+  }
+  return false;
+}
+
+/** Page-side checks of the values only the page uses (whole numbers, an ordered range). */
+function pageCheck(name, v, s) {
+  const whole = (lo, hi) => (Number.isInteger(v) && v >= lo && v <= hi ? null : `must be a whole number from ${lo} to ${hi}, got ${v}`);
+  switch (name) {
+    case 'periods':
+      return whole(1, 10000);
+    case 'max-periods':
+      return whole(1, 1000000);
+    case 'omega-points':
+      return whole(2, 2000);
+    case 'omega-min':
+      return v > 0 ? (v < s['omega-max'] ? null : `must be below ω_max = ${s['omega-max']}, got ${v}`) : `must be > 0, got ${v}`;
+    case 'omega-max':
+      return v > s['omega-min'] ? null : `must be above ω_min = ${s['omega-min']}, got ${v}`;
+    default:
+      return null;
+  }
+}
+
+async function main() {
+  try {
+    await init();
+  } catch (e) {
+    fatal(`The simulator could not start: ${messageOf(e)}. Serve the page over HTTP (e.g. python3 -m http.server) after building www/pkg.`);
+    return;
+  }
+  const sim = new wasm.Simulator();
+  const defaults = defaultState(sim.params(), sim.settings(), sim.omega());
+  let state = { ...defaults };
+  let result = null; // { summary, chars, overlayChars }
+  let curves = null;
+  let sweepError = null; // the latest failure of the curves, shown with the warnings
+  let refusal = null; // the latest refused preset or fix, shown with the warnings
+  const dirty = { history: true, curves: true, hash: false };
+
+  /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
+  function run(s) {
+    sim.set_params(paramsOf(s));
+    sim.set_settings(settingsOf(s));
+    sim.set_omega(s.omega);
+    sim.set_overlay(s.model === 'both');
+    const period = (2 * Math.PI) / s.omega;
+    const width = $('chart-u1').width || 1000;
+    const shown = s.window === 'all' ? s.periods : Math.min(s.periods, Number(s.window));
+    const samples = Math.min(200000, Math.max(500, Math.ceil((2 * width * s.periods) / shown)));
+    const summary = sim.run_history(s.periods * period, samples);
+    const chars = sim.characteristics();
+    return { summary, chars, overlayChars: sim.overlay_characteristics() };
+  }
+
+  /** Validates one field of a candidate without running it; returns an error text or null. */
+  function check(name, s) {
+    const own = pageCheck(name, s[name], s);
+    if (own) return own;
+    try {
+      sim.set_params(paramsOf(s));
+      sim.set_settings(settingsOf(s));
+      sim.set_omega(s.omega);
+      return null;
+    } catch (e) {
+      return messageOf(e);
+    }
+  }
+
+  /**
+   * Tries a candidate state; returns null when it took effect, else the refusal's message
+   * (the previous state then stays in effect, in the simulator too).
+   */
+  function attempt(next, changed) {
+    let r;
+    try {
+      r = run(next);
+    } catch (e) {
+      try {
+        result = run(state);
+      } catch {
+        // The state in effect was accepted before; should it fail now, the old charts stay.
+      }
+      return messageOf(e);
+    }
+    state = next;
+    result = r;
+    dirty.history = true;
+    dirty.curves = true;
+    dirty.hash = true;
+    if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
+    refreshPanel();
+    return null;
+  }
+
+  const labelOf = (name) => {
+    const c = control(name);
+    return c ? `${c.sym} (${c.label})` : name;
+  };
+
+  /** A control's edit: a parsed number, null for text that is not one, undefined for Escape. */
+  function onEdit(name, value, raw) {
+    if (value === undefined) {
+      panel.show(name, state[name]);
+      panel.message(name, '');
+      return;
+    }
+    if (value === null) {
+      panel.message(name, `${labelOf(name)}: “${raw}” is not a number. Still using ${state[name]}.`);
+      return;
+    }
+    const next = { ...state, [name]: value };
+    const changed = [name];
+    if (state.sameH && (name === 'h1' || name === 'h2')) {
+      const other = name === 'h1' ? 'h2' : 'h1';
+      next[other] = value;
+      changed.push(other);
+    }
+    const own = pageCheck(name, value, next);
+    const err = own ?? attempt(next, changed);
+    if (err) {
+      panel.message(name, `${labelOf(name)}: ${err}. Still using ${state[name]}.`);
+      panel.show(name, state[name], { keepField: raw !== null });
+      return;
+    }
+    for (const n of changed) {
+      panel.message(n, '');
+      panel.show(n, state[n], { keepField: n === name && raw !== null });
+    }
+  }
+
+  /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
+  function applyState(next, changed) {
+    const err = attempt(next, changed);
+    refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
+    dirty.warnings = true;
+    syncAll();
+  }
+
+  // The control panel, with the page's own checkboxes and selects in their groups.
+  const sameH = el('input', { type: 'checkbox', id: 'param-same-h' });
+  const dtAuto = el('input', { type: 'checkbox', id: 'param-dt-auto' });
+  const logX = el('input', { type: 'checkbox', id: 'param-omega-log' });
+  const rule = el(
+    'select',
+    { id: 'param-switch-rule' },
+    el('option', { value: 'located', text: 'located: steps split where du₁/dt − du₂/dt changes sign' }),
+    el('option', { value: 'stepstart', text: 'step start: coupling fixed for each whole step' }),
+  );
+  const panel = buildControls($('controls'), defaults, {
+    onEdit,
+    onReset: (name) => onEdit(name, defaults[name], null),
+    extras: {
+      mass1: [el('label', { class: 'check' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
+      numerics: [
+        el('label', { class: 'check' }, dtAuto, ' automatic time step (recommended)'),
+        el('label', { class: 'select' }, 'Switching rule ', rule),
+      ],
+      sweep: [el('label', { class: 'check' }, logX, ' logarithmic ω axis and spacing')],
+    },
+  });
+  sameH.addEventListener('change', () => {
+    const next = { ...state, sameH: sameH.checked };
+    if (sameH.checked) next.h2 = next.h1;
+    applyState(next, ['h2']);
+  });
+  dtAuto.addEventListener('change', () => applyState({ ...state, dtAuto: dtAuto.checked }, ['dt']));
+  logX.addEventListener('change', () => applyState({ ...state, log: logX.checked }, ['log']));
+  rule.addEventListener('change', () => applyState({ ...state, rule: rule.value }, ['rule']));
+  $('param-model').addEventListener('change', (e) => applyState({ ...state, model: e.target.value }, ['model']));
+  $('param-window').addEventListener('change', (e) => applyState({ ...state, window: e.target.value }, ['window']));
+
+  /** Shows every value of the state in its control. */
+  function syncAll() {
+    for (const c of CONTROLS) {
+      panel.show(c.name, state[c.name]);
+      panel.message(c.name, '');
+    }
+    sameH.checked = state.sameH;
+    dtAuto.checked = state.dtAuto;
+    logX.checked = state.log;
+    rule.value = state.rule;
+    $('param-model').value = state.model;
+    $('param-window').value = String(state.window);
+    refreshPanel();
+  }
+
+  /** Enables what applies: the dt field only with a manual step, the rule only for penalty. */
+  function refreshPanel() {
+    panel.enable('dt', !state.dtAuto);
+    if (state.dtAuto && result) panel.show('dt', result.summary.dt);
+    rule.disabled = state.model === 'clutch';
+  }
+
+  // Presets: the paper's parameters keep the page's other choices; the figures set ω too.
+  const paperParams = (s) => {
+    const out = { ...s };
+    for (const c of CONTROLS.filter((c) => c.kind === 'param')) out[c.name] = defaults[c.name];
+    return { ...out, sameH: true };
+  };
+  $('preset-defaults').addEventListener('click', () => applyState(paperParams(state), ['mu']));
+  $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 0.1 }, ['mu']));
+  $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 3 }, ['mu']));
+  $('share-link').addEventListener('click', async () => {
+    history.replaceState(null, '', encodeHash(state));
+    try {
+      await navigator.clipboard.writeText(location.href);
+      $('share-link').textContent = 'Link copied';
+    } catch {
+      $('share-link').textContent = 'Link is in the address bar';
+    }
+    setTimeout(() => ($('share-link').textContent = 'Copy link'), 2000);
+  });
+
+  // The curves, computed by the worker pool.
+  const box = $('box-eta');
+  const setSweepState = (s) => {
+    box.dataset.sweepState = s;
+    $('curves').dataset.sweepState = s;
+  };
+  const curvesRunner = new Curves({
+    sweepPacked: wasm.sweep_packed,
+    onResult: (c) => {
+      curves = c;
+      dirty.curves = true;
+    },
+    onState: (s, text, fraction) => {
+      setSweepState(s);
+      $('sweep-progress').value = fraction;
+      $('sweep-progress').hidden = s !== 'running';
+      $('sweep-text').textContent = text;
+    },
+    onError: (message) => {
+      sweepError = message;
+      dirty.warnings = true;
+    },
+  });
+  function startCurves() {
+    sweepError = null;
+    const settings = [settingsOf(state, { mainThread: false })];
+    if (state.model === 'both') settings.push({ ...settings[0], model: 'clutch' });
+    curvesRunner.start({
+      params: paramsOf(state),
+      settings,
+      min: state['omega-min'],
+      max: state['omega-max'],
+      points: state['omega-points'],
+      log: state.log,
+      coarse: COARSE_POINTS,
+    });
+  }
+
+  // Fixes offered by the warnings.
+  const fixes = {
+    dtAuto: () => applyState({ ...state, dtAuto: true }, ['dt']),
+    morePeriods: () => applyState({ ...state, 'max-periods': Math.min(1000000, state['max-periods'] * 4) }, ['max-periods']),
+  };
+
+  // Restore the state from the URL hash: each field checked on its own, bad ones reported.
+  function restoreFromHash() {
+    if (!location.hash || location.hash === '#') return;
+    const { values, bad } = decodeHash(location.hash);
+    let next = { ...defaults };
+    for (const k of ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window']) if (k in values) next[k] = values[k];
+    for (const c of CONTROLS) {
+      if (!(c.name in values)) continue;
+      const cand = { ...next, [c.name]: values[c.name] };
+      const err = check(c.name, cand);
+      if (err) bad.push({ name: c.name, raw: String(values[c.name]), reason: err });
+      else next = cand;
+    }
+    if (next.h1 !== next.h2) next.sameH = false;
+    const err = attempt(next, ['mu']);
+    if (err) {
+      bad.push({ name: 'the link as a whole', raw: location.hash.slice(0, 80), reason: err });
+      attempt({ ...defaults }, ['mu']);
+    }
+    if (bad.length) {
+      const notice = $('url-notice');
+      notice.hidden = false;
+      notice.replaceChildren(
+        el('strong', { text: 'Some values in the link could not be used; the defaults stand in for them: ' }),
+        el('ul', {}, ...bad.map((b) => el('li', { text: `${labelOf(b.name)} = “${b.raw}”: ${b.reason}` }))),
+        el('button', { type: 'button', id: 'url-notice-close', text: 'Dismiss', onclick: () => (notice.hidden = true) }),
+      );
+    }
+  }
+
+  // Canvases: fit to their boxes now and whenever the layout changes.
+  const allCanvases = [...document.querySelectorAll('canvas')];
+  const refit = () => {
+    if (allCanvases.map(fit).some(Boolean)) {
+      dirty.history = true;
+      dirty.curves = true;
+      schematic.dirty = true;
+    }
+  };
+  const schematic = new Schematic($('schematic'));
+  allCanvases.forEach(fit);
+  new ResizeObserver(refit).observe(document.querySelector('main'));
+  addPngButtons(allCanvases);
+
+  $('anim-play').addEventListener('click', () => {
+    schematic.play();
+    $('anim-play').textContent = schematic.playing ? '⏸ Pause' : '▶ Play';
+    $('anim-play').setAttribute('aria-pressed', String(schematic.playing));
+  });
+  $('anim-step').addEventListener('click', () => {
+    schematic.step();
+    $('anim-play').textContent = '▶ Play';
+    $('anim-play').setAttribute('aria-pressed', 'false');
+  });
+  $('anim-reset').addEventListener('click', () => schematic.reset());
+  $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
+
+  // Exports.
+  const stamp = () => `state ${encodeHash(state)}`;
+  $('export-history-csv').addEventListener('click', () => {
+    const names = modelNames(state);
+    const text = historyCsv(sim.history_series(), sim.overlay_series(), {
+      header: [`vibromotor time history, model: ${names[0]}${state.model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`, stamp(), 'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts'],
+    });
+    download('vibromotor-history.csv', new Blob([text], { type: 'text/csv' }));
+  });
+  $('export-sweep-csv').addEventListener('click', () => {
+    if (!curves) return;
+    const text = sweepCsv(curves, modelNames(state), { header: ['vibromotor characteristics against omega', stamp()] });
+    download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
+  });
+
+  /** Draws what is marked dirty; called from the animation frame. */
+  function draw() {
+    if (dirty.history && result) {
+      dirty.history = false;
+      const h = result.summary;
+      const period = (2 * Math.PI) / state.omega;
+      const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
+      sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
+      sim.draw_phase($('chart-phase'));
+      showReadouts(result, state);
+      schematic.setData(sim.history_series(), { omega: state.omega, a: state.a, f2: state.f2 });
+      dirty.warnings = true;
+    }
+    if (dirty.curves && result) {
+      dirty.curves = false;
+      const empty = new Float64Array(0);
+      const c = curves;
+      for (const [kind, id] of Object.entries(CURVE_IDS)) {
+        sim.draw_curve($(id), kind, c ? c.omegas : empty, c ? c.primary[kind] : empty, c?.overlay ? c.overlay[kind] : empty, c ? c.log : state.log);
+      }
+      dirty.warnings = true;
+    }
+    if (dirty.warnings && result) {
+      dirty.warnings = false;
+      showWarnings($('warnings'), { result, state, curves, sweepError, refusal, fixes });
+    }
+    if (dirty.hash) {
+      dirty.hash = false;
+      history.replaceState(null, '', encodeHash(state));
+    }
+  }
+
+  function frame(now) {
+    try {
+      draw();
+    } catch (e) {
+      fatal(`Drawing failed: ${messageOf(e)}`);
+    }
+    schematic.tick(now);
+    requestAnimationFrame(frame);
+  }
+
+  window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };
+
+  restoreFromHash();
+  if (!result) attempt({ ...state }, ['mu']);
+  syncAll();
+  draw();
+  document.body.dataset.ready = '1';
+  requestAnimationFrame(frame);
+}
+
+main();

@@ -1,0 +1,88 @@
+/**
+ * The read-outs of the characteristics at the current ω, and the warnings in plain words with
+ * one-click fixes. Each read-out's `data-value` holds the full-precision number (String(x))
+ * for scripts and tests; its text is rounded for people.
+ */
+import { el } from './controls.js';
+
+/** Four significant digits, exponent form for very small or large magnitudes. */
+export function fmt(x) {
+  if (typeof x !== 'number') return String(x);
+  if (!Number.isFinite(x)) return Number.isNaN(x) ? 'undefined (NaN)' : x > 0 ? '∞' : '−∞';
+  const a = Math.abs(x);
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(3).replace('-', '−');
+  return x.toPrecision(4).replace('-', '−');
+}
+
+/** Legend names of the primary and the overlaid model, as the charts use them. */
+export function modelNames(state) {
+  const penalty = 'penalty model (paper)';
+  const clutch = 'ideal clutch (λ → ∞)';
+  return state.model === 'clutch' ? [clutch, penalty] : [penalty, clutch];
+}
+
+function put(id, value, text = fmt(value)) {
+  const node = document.getElementById(id);
+  node.dataset.value = String(value);
+  node.textContent = text;
+}
+
+/** Fills the read-outs from `result` = { summary, chars, overlayChars }. */
+export function showReadouts(result, state) {
+  const c = result.chars;
+  put('out-mean-v2', c.mean_v2);
+  put('out-a-n', c.a_n);
+  put('out-a-v', c.a_v);
+  put('out-eta', c.eta);
+  put('out-periods', c.periods, `${c.periods}${c.converged ? '' : ' (not steady)'}`);
+  put('out-energy-residual', c.energy_residual, c.energy_residual.toExponential(1).replace('-', '−'));
+  put('out-dt', c.dt);
+  put('out-chatter-bound', c.chatter_bound);
+  const o = result.overlayChars;
+  const line = document.getElementById('out-overlay');
+  line.hidden = !o;
+  if (o) {
+    const [, name] = modelNames(state);
+    line.textContent = `${name} at the same ω: mean du₂/dt = ${fmt(o.mean_v2)}, A_n = ${fmt(o.a_n)}, A_v = ${fmt(o.a_v)}, η = ${fmt(o.eta)}, ${o.periods} periods to steady state.`;
+  }
+}
+
+/** Counts the ω points of a sweep result that did not reach the steady state. */
+function unsteady(r) {
+  let k = 0;
+  if (r) for (const c of r.converged) if (c < 0.5) k++;
+  return k;
+}
+
+/**
+ * Rebuilds the warnings region. Each warning says what is wrong, why it matters, and offers
+ * the fix as a button (`fix-dt-auto`, `fix-more-periods`).
+ */
+export function showWarnings(container, { result, state, curves, sweepError, refusal, fixes }) {
+  const items = [];
+  const c = result.chars;
+  const button = (id, text, action) => el('button', { type: 'button', id, class: 'fix', text, onclick: action });
+  if (c.dt_exceeds_chatter_bound) {
+    items.push([
+      `The time step dt = ${fmt(c.dt)} is larger than the chatter bound 2μ/(λ(1+μ)) = ${fmt(c.chatter_bound)}. ` +
+        'With such a step the coupling switches on and off every step instead of holding the masses together, so the results are not trustworthy.',
+      button('fix-dt-auto', 'Use the automatic time step', fixes.dtAuto),
+    ]);
+  }
+  const notSteady = [c, result.overlayChars].filter((x) => x && !x.converged);
+  const sweepMisses = curves ? unsteady(curves.primary) + unsteady(curves.overlay) : 0;
+  if (notSteady.length || sweepMisses) {
+    const parts = [];
+    if (notSteady.length) {
+      parts.push(`At ω = ${fmt(state.omega)} the motion did not settle into a steady period within ${state['max-periods']} periods, so the values shown are those of the last period computed.`);
+    }
+    if (sweepMisses) parts.push(`${sweepMisses} point(s) of the curves did not reach the steady state either.`);
+    items.push([parts.join(' '), button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods)]);
+  }
+  if (sweepError) items.push([`The curves could not be computed: ${sweepError}`]);
+  if (refusal) items.push([refusal]);
+  container.replaceChildren(
+    ...items.map(([text, fix]) => el('div', { class: 'warning' }, el('span', { class: 'icon', 'aria-hidden': 'true', text: '⚠' }), el('p', { text }), fix ?? null)),
+  );
+  container.hidden = items.length === 0;
+}

@@ -1,0 +1,120 @@
+/**
+ * The page's state as one flat object of control values and flags, its translation into the
+ * engine's `Params` / `Settings` objects, and its encoding in the URL hash.
+ *
+ * The state holds only values the engine has accepted (the last good ones); a rejected edit
+ * never reaches it, which is what keeps bad input from taking effect.
+ */
+import { CONTROLS, FLAGS, MAIN_THREAD_STEPS } from './defs.js';
+
+/** The default state: the engine's parameters and settings, ω = 0.1, and the page's own. */
+export function defaultState(engineParams, engineSettings, engineOmega) {
+  const s = { ...FLAGS };
+  for (const c of CONTROLS) {
+    if (c.kind === 'param') s[c.name] = c.path.reduce((o, k) => o[k], engineParams);
+    else if (c.kind === 'omega') s[c.name] = engineOmega;
+    else if (c.kind === 'ui') s[c.name] = c.def;
+  }
+  // A manual dt starts from a value safely under the paper's chatter bound (about 0.013).
+  s.dt = 0.005;
+  s['max-periods'] = engineSettings.max_periods;
+  return s;
+}
+
+/** The engine's Params object for a state. */
+export function paramsOf(s) {
+  return {
+    mu: s.mu,
+    h1: s.h1,
+    h2: s.h2,
+    n1: s.n1,
+    a: s.a,
+    f2: s.f2,
+    lambda: s.lambda,
+    initial: { u1: s.u1, u2: s.u2, v1: s.v1, v2: s.v2 },
+  };
+}
+
+/**
+ * The engine's Settings object for a state. The main thread gets a smaller step budget than
+ * the workers, so a request that would freeze the page is refused with the engine's message.
+ */
+export function settingsOf(s, { mainThread = true } = {}) {
+  const out = {
+    model: s.model === 'clutch' ? 'clutch' : 'penalty',
+    switch_rule: s.rule,
+    dt: s.dtAuto ? null : s.dt,
+    periods: null,
+    max_periods: s['max-periods'],
+  };
+  if (mainThread) out.max_steps = MAIN_THREAD_STEPS;
+  return out;
+}
+
+/** The state as a URL hash, e.g. "#omega=0.1&mu=2&…&model=penalty". */
+export function encodeHash(s) {
+  const q = new URLSearchParams();
+  for (const c of CONTROLS) q.set(c.name, String(s[c.name]));
+  q.set('model', s.model);
+  q.set('dt-auto', s.dtAuto ? '1' : '0');
+  q.set('same-h', s.sameH ? '1' : '0');
+  q.set('window', String(s.window));
+  q.set('log', s.log ? '1' : '0');
+  q.set('rule', s.rule);
+  return '#' + q.toString();
+}
+
+/**
+ * Reads a hash into { values, bad }: `values` holds each well-formed field, `bad` lists the
+ * fields that are not (name, raw text, reason). Unknown keys are reported too, so a mistyped
+ * link does not fail silently. Range checks are the engine's, done by the caller.
+ */
+export function decodeHash(hash) {
+  const values = {};
+  const bad = [];
+  const q = new URLSearchParams(hash.replace(/^#/, ''));
+  const choice = (key, field, allowed) => {
+    if (!q.has(key)) return;
+    const raw = q.get(key);
+    if (allowed.includes(raw)) values[field] = raw;
+    else bad.push({ name: key, raw, reason: `expected one of ${allowed.join(', ')}` });
+  };
+  const bool = (key, field) => {
+    if (!q.has(key)) return;
+    const raw = q.get(key);
+    if (raw === '1' || raw === '0') values[field] = raw === '1';
+    else bad.push({ name: key, raw, reason: 'expected 1 or 0' });
+  };
+  for (const c of CONTROLS) {
+    if (!q.has(c.name)) continue;
+    const raw = q.get(c.name);
+    const x = parseNumber(raw);
+    if (x === null) bad.push({ name: c.name, raw, reason: 'not a number' });
+    else values[c.name] = x;
+  }
+  choice('model', 'model', ['penalty', 'clutch', 'both']);
+  choice('rule', 'rule', ['located', 'stepstart']);
+  bool('dt-auto', 'dtAuto');
+  bool('same-h', 'sameH');
+  bool('log', 'log');
+  if (q.has('window')) {
+    const raw = q.get('window');
+    const k = parseNumber(raw);
+    if (raw === 'all') values.window = 'all';
+    else if (k !== null && k > 0) values.window = String(k);
+    else bad.push({ name: 'window', raw, reason: "expected 'all' or a number of periods" });
+  }
+  const known = new Set([...CONTROLS.map((c) => c.name), 'model', 'rule', 'dt-auto', 'same-h', 'log', 'window']);
+  for (const key of q.keys()) {
+    if (!known.has(key)) bad.push({ name: key, raw: q.get(key), reason: 'unknown field, ignored' });
+  }
+  return { values, bad };
+}
+
+/** A number typed by a person, or null: blank text is not zero, and "1e-3" is allowed. */
+export function parseNumber(text) {
+  const t = String(text).trim().replace(/\u2212/g, '-');
+  if (t === '') return null;
+  const x = Number(t);
+  return Number.isFinite(x) ? x : null;
+}
