@@ -1,0 +1,139 @@
+//! Browser tests of the bindings and charts: a chart really draws on a real canvas, and bad
+//! input comes back as an error with a readable message. Run with
+//! `wasm-pack test --headless --chrome crate`.
+#![cfg(target_arch = "wasm32")]
+
+use vibromotor::wasm::Simulator;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// A canvas of the given size, attached to the document so it is laid out like the page's.
+fn canvas(width: u32, height: u32) -> HtmlCanvasElement {
+    let document = web_sys::window().unwrap().document().unwrap();
+    let c: HtmlCanvasElement = document
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    c.set_width(width);
+    c.set_height(height);
+    document.body().unwrap().append_child(&c).unwrap();
+    c
+}
+
+/// The RGBA bytes of a canvas.
+fn pixels(c: &HtmlCanvasElement) -> Vec<u8> {
+    let ctx: CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
+    ctx.get_image_data(0.0, 0.0, f64::from(c.width()), f64::from(c.height()))
+        .unwrap()
+        .data()
+        .to_vec()
+}
+
+/// How many pixels are neither blank (transparent) nor white.
+fn inked(bytes: &[u8]) -> usize {
+    bytes
+        .chunks(4)
+        .filter(|p| p[3] != 0 && (p[0] < 200 || p[1] < 200 || p[2] < 200))
+        .count()
+}
+
+/// The message of a JavaScript error (or the string itself).
+fn message(e: JsValue) -> String {
+    match e.dyn_into::<js_sys::Error>() {
+        Ok(err) => String::from(err.message()),
+        Err(v) => v.as_string().unwrap_or_else(|| format!("{v:?}")),
+    }
+}
+
+/// A plain object `{ key: value }`.
+fn object(key: &str, value: f64) -> JsValue {
+    let o = js_sys::Object::new();
+    js_sys::Reflect::set(&o, &key.into(), &value.into()).unwrap();
+    o.into()
+}
+
+#[wasm_bindgen_test]
+fn history_chart_draws_pixels_on_a_real_canvas() {
+    let mut sim = Simulator::new();
+    let t_end = 5.0 * 2.0 * std::f64::consts::PI / sim.omega();
+    sim.run_history(t_end, 2000).unwrap();
+    let canvases: Vec<HtmlCanvasElement> = (0..5).map(|_| canvas(600, 200)).collect();
+    let before = pixels(&canvases[0]);
+    assert_eq!(inked(&before), 0, "a new canvas starts blank");
+    sim.draw_history(
+        canvases[0].clone(),
+        canvases[1].clone(),
+        canvases[2].clone(),
+        canvases[3].clone(),
+        canvases[4].clone(),
+        0.0,
+        t_end,
+    )
+    .unwrap();
+    for c in &canvases {
+        let after = pixels(c);
+        let changed = before.iter().zip(&after).filter(|(a, b)| a != b).count();
+        assert!(changed > 1000, "only {changed} bytes changed");
+        // Axes, labels and the curve: a fair share of the canvas carries ink.
+        assert!(inked(&after) > 2000, "only {} inked pixels", inked(&after));
+    }
+}
+
+#[wasm_bindgen_test]
+fn curve_and_phase_charts_draw() {
+    let mut sim = Simulator::new();
+    sim.run_history(200.0, 1000).unwrap();
+    sim.characteristics().unwrap();
+    let omegas = [0.05, 0.1, 0.3, 1.0, 3.0];
+    let packed = sim.sweep(&omegas).unwrap();
+    assert_eq!(packed.len(), 8 * omegas.len());
+    let eta = &packed[4 * omegas.len()..5 * omegas.len()];
+    let c = canvas(600, 300);
+    sim.draw_curve(c.clone(), "eta", &omegas, eta, &[], true)
+        .unwrap();
+    assert!(inked(&pixels(&c)) > 2000);
+    let p = canvas(400, 400);
+    sim.draw_phase(p.clone()).unwrap();
+    assert!(inked(&pixels(&p)) > 2000);
+    let err = sim
+        .draw_curve(c, "speed", &omegas, eta, &[], false)
+        .unwrap_err();
+    assert!(message(err).contains("unknown curve kind"));
+}
+
+#[wasm_bindgen_test]
+fn bad_parameter_is_refused_with_a_readable_message_and_the_old_value_stays() {
+    let mut sim = Simulator::new();
+    let err = sim.set_params(object("mu", -1.0)).unwrap_err();
+    let text = message(err);
+    assert_eq!(text, "mu must be > 0, got -1");
+    // The paper's μ = 2 is still in effect.
+    let mu = js_sys::Reflect::get(&sim.params().unwrap(), &"mu".into()).unwrap();
+    assert_eq!(mu.as_f64(), Some(2.0));
+
+    let err = sim.set_omega(f64::NAN).unwrap_err();
+    assert!(message(err).contains("omega must be a finite number"));
+    let err = sim.set_settings(object("dt", -0.1)).unwrap_err();
+    assert!(message(err).contains("dt must be > 0"));
+    let err = sim.run_history(-1.0, 100).unwrap_err();
+    assert!(message(err).contains("t_end"));
+}
+
+#[wasm_bindgen_test]
+fn history_series_is_one_packed_array() {
+    let mut sim = Simulator::new();
+    sim.run_history(100.0, 500).unwrap();
+    let h = sim.history_series();
+    assert_eq!(h.len() % 6, 0);
+    let n = h.len() / 6;
+    assert!(n > 100);
+    // The first sample is the paper's initial condition (14).
+    assert_eq!(h[0], 0.0);
+    assert_eq!(h[3 * n], 0.05);
+    assert_eq!(h[4 * n], 0.15);
+    assert!(sim.overlay_series().is_empty());
+}
