@@ -76,6 +76,8 @@ async function dragSlider(page, inputs, gap) {
       const measuresBefore = new Set(performance.getEntriesByType('measure'));
       const sweepStart = performance.now();
       const latencies = [];
+      const syncs = [];
+      const frames = [];
       for (let i = 0; i < inputs; i++) {
         // A back-and-forth drag of ±20 % of the range around the starting value.
         const phase = Math.sin((2 * Math.PI * i) / 30);
@@ -90,6 +92,8 @@ async function dragSlider(page, inputs, gap) {
           }),
         );
         latencies.push(sync + framework);
+        syncs.push(sync);
+        frames.push(framework);
         await new Promise((r) => setTimeout(r, gap));
       }
       el.value = String(start);
@@ -98,7 +102,7 @@ async function dragSlider(page, inputs, gap) {
       const measures = performance
         .getEntriesByType('measure')
         .filter((m) => !measuresBefore.has(m) && /history|redraw/i.test(m.name));
-      return { control, latencies, measures: measures.map((m) => ({ name: m.name, duration: m.duration })), sweepStart, sweepEnd };
+      return { control, latencies, syncs, frames, measures: measures.map((m) => ({ name: m.name, duration: m.duration })), sweepStart, sweepEnd };
     },
     { inputs, gap },
   );
@@ -139,6 +143,8 @@ export async function measurePage(browser, url, { loads = 5, inputs = 60, gap = 
       count: values.length,
       control: drag.control,
       method: name ? `page measure "${name}"` : 'input handler + frame callbacks',
+      handler: quantile(drag.syncs, 0.5),
+      frame: quantile(drag.frames, 0.5),
     };
     const longtasks = await page.evaluate(() => window.__bench.longtasks);
     if (longtasks === null) {

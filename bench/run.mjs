@@ -15,6 +15,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { loadavg } from 'node:os';
 import { gzipSync } from 'node:zlib';
 
 import { serve } from './serve.mjs';
@@ -109,6 +110,8 @@ async function main() {
   const inputs = Number(option('inputs', 60));
   const jsonOut = option('json', null);
 
+  // Two cores shared with whatever else runs: the load average says how far to trust the figures.
+  const loadBefore = loadavg()[0];
   const wasm = readFileSync(WASM);
   const wasmRaw = wasm.length;
   const wasmGzip = gzipSync(wasm, { level: 9 }).length;
@@ -149,13 +152,20 @@ async function main() {
     ['steps, wasm / baseline', `${(h.oursSteps / 1e6).toFixed(2)} M / ${(h.baselineSteps / 1e6).toFixed(2)} M`, '', ''],
     ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],
     ['slider input → history redraw (median)', p.redraw ? `${fmt.ms(p.redraw.median)} (p90 ${fmt.ms(p.redraw.p90)}, ${p.redraw.count} inputs on ${p.redraw.control}; ${p.redraw.method})` : `n/a (${p.redrawNote})`, '≤ 8 ms', verdict(p.redraw ? p.redraw.median <= 8 : undefined)],
+    ...(p.redraw && p.redraw.handler !== undefined
+      ? [['  of which input handler / frame (medians)', `${fmt.ms(p.redraw.handler)} / ${fmt.ms(p.redraw.frame)}`, '', '']]
+      : []),
     ['longest main-thread task during sweeps', p.longtask ? `${fmt.ms(p.longtask.longest)} (${p.longtask.count} long tasks over ${p.longtask.sweeps} sweeps)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
     ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
   ];
   const where = PAGE_ROOT === ROOT ? 'index.html at the repository root' : 'dist/index.html';
-  console.log(`\nvibromotor browser benchmark — Chromium headless, ${h.cores} logical cores; page: ${where}\n`);
+  const busy = `load average ${loadBefore.toFixed(1)} before, ${loadavg()[0].toFixed(1)} after`;
+  console.log(`\nvibromotor browser benchmark — Chromium headless, ${h.cores} logical cores, ${busy}; page: ${where}\n`);
   printTable(rows);
+  if (loadBefore > 1.5) {
+    console.log(`\nnote: the machine was busy (load average ${loadBefore.toFixed(1)} on ${h.cores} cores); the times are slower than on a quiet machine, the pool's most of all.`);
+  }
   if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip }, null, 2));
 }
 
