@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# `npm test`: everything that must pass, non-interactively, in this order:
+#   setup → cargo fmt --check → clippy (native, all targets; and the wasm32 library) →
+#   native cargo test → wasm-pack test --node and --headless --chrome → release build of dist/ →
+#   Playwright end-to-end tests in headless Chromium against dist/ served over HTTP.
+# Each stage's output is also kept in test-results/logs/<stage>.log. The run ends with every
+# runner's own summary lines and one total line.
+#
+# Usage: scripts/test.sh [stage ...]   (default: all; stages: setup fmt clippy cargo wasm-node
+#                                       wasm-chrome build e2e)
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+
+ALL=(setup fmt clippy cargo wasm-node wasm-chrome build e2e)
+if [ $# -gt 0 ]; then STAGES=("$@"); else STAGES=("${ALL[@]}"); fi
+for s in "${STAGES[@]}"; do
+  [[ " ${ALL[*]} " == *" $s "* ]] || die "unknown stage '$s' (stages: ${ALL[*]})"
+done
+
+LOGS="$ROOT/test-results/logs"
+mkdir -p "$LOGS"
+export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+SUMMARY=()
+
+run_setup() { bash scripts/setup.sh test; }
+run_fmt() { cargo fmt --all -- --check; }
+run_clippy() {
+  cargo clippy --all-targets -- -D warnings
+  # The bindings and charts compile only for wasm32, so the native pass above never sees them.
+  cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
+}
+run_cargo() { cargo test --workspace; }
+run_wasm-node() { wasm-pack test --node crate; }
+run_wasm-chrome() { wasm-pack test --headless --chrome crate; }
+run_build() {
+  bash scripts/build.sh dist
+  # The e2e tests compare the page's read-outs with the native engine's CLI.
+  cargo build --release --bin vibromotor
+}
+run_e2e() {
+  [ -f dist/www/pkg/vibromotor_bg.wasm ] || die "no release build in dist/: run scripts/test.sh build first"
+  [ -x target/release/vibromotor ] || die "no target/release/vibromotor: run scripts/test.sh build first"
+  playwright test
+}
+
+for stage in "${STAGES[@]}"; do
+  printf '\n\033[1m==> %s\033[0m\n' "$stage" >&2
+  start=$SECONDS
+  set +e
+  (set -e; "run_$stage") 2>&1 | tee "$LOGS/$stage.log"
+  rc=${PIPESTATUS[0]}
+  set -e
+  SUMMARY+=("$(printf '%-12s %4ss  %s' "$stage" $((SECONDS - start)) "$([ "$rc" = 0 ] && echo ok || echo "FAILED (exit $rc)")")")
+  if [ "$rc" != 0 ]; then
+    printf '\n%s\n' "${SUMMARY[@]}" >&2
+    die "stage '$stage' failed (log: test-results/logs/$stage.log)"
+  fi
+done
+
+# The runners' own summary lines, then one total over all of them.
+printf '\n\033[1m==> summary\033[0m\n'
+printf '%s\n' "${SUMMARY[@]}"
+passed=0 failed=0 skipped=0
+for stage in cargo wasm-node wasm-chrome; do
+  [ -f "$LOGS/$stage.log" ] && [[ " ${STAGES[*]} " == *" $stage "* ]] || continue
+  while read -r p f i; do
+    passed=$((passed + p)) failed=$((failed + f)) skipped=$((skipped + i))
+  done < <(sed -nE 's/.*test result: [a-zA-Z]+\. ([0-9]+) passed; ([0-9]+) failed; ([0-9]+) ignored.*/\1 \2 \3/p' "$LOGS/$stage.log")
+  grep -E 'test result:' "$LOGS/$stage.log" | sed "s/^/$stage: /"
+done
+if [[ " ${STAGES[*]} " == *" e2e "* ]] && [ -f test-results/e2e.json ]; then
+  read -r p f s < <(node -e '
+    const r = JSON.parse(require("fs").readFileSync("test-results/e2e.json", "utf8")).stats;
+    console.log(r.expected + r.flaky, r.unexpected, r.skipped);')
+  passed=$((passed + p)) failed=$((failed + f)) skipped=$((skipped + s))
+  grep -E '^ +[0-9]+ (passed|failed|flaky|skipped)' "$LOGS/e2e.log" | sed 's/^ */e2e: /'
+fi
+echo "total: $passed passed, $failed failed, $skipped skipped"
+[ "$failed" = 0 ]

@@ -1,0 +1,64 @@
+// The release page loads in a real browser: the wasm (after wasm-opt) instantiates, every chart
+// is drawn, the read-outs are filled and agree with the native engine, and nothing is logged
+// as an error. Screenshots of the main views go to test-results/screenshots/.
+import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, SHOTS, READOUTS } from './helpers.mjs';
+
+const CANVASES = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w', 'chart-phase', 'chart-eta', 'chart-mean-v2', 'chart-a-n', 'chart-a-v', 'schematic'];
+
+test('the release build loads, draws every chart and matches the native engine', async ({ page }) => {
+  const wasm = page.waitForResponse((r) => r.url().endsWith('.wasm'));
+  await open(page);
+  const response = await wasm;
+  expect(response.status()).toBe(200);
+  expect(response.headers()['content-type']).toBe('application/wasm');
+  await expect(page.locator('#fatal')).toBeHidden();
+  expect(await page.evaluate(() => typeof window.vibromotor?.sim?.characteristics)).toBe('function');
+
+  // The read-outs are numbers, and exactly the native engine's at the paper's values, ω = 0.1.
+  const shown = await readouts(page);
+  for (const id of Object.keys(READOUTS)) expect(Number.isFinite(shown[id]), `${id} = ${shown[id]}`).toBe(true);
+  expect(await page.locator('#param-omega').inputValue()).toBe('0.1');
+  expectAgreement(shown, native(0.1));
+
+  await sweepDone(page);
+  for (const id of CANVASES) {
+    const info = await canvasInfo(page, id);
+    expect(info.width, `#${id} has a pixel buffer`).toBeGreaterThan(50);
+    // Axes, labels and curves: a drawn chart has a good share of non-background pixels.
+    expect(info.inked, `#${id} is drawn`).toBeGreaterThan(0.01 * info.width * info.height);
+  }
+  await page.screenshot({ path: `${SHOTS}/page-defaults.png`, fullPage: true });
+  await page.locator('#curves').screenshot({ path: `${SHOTS}/curves.png` });
+  await page.locator('#chart-u1').locator('xpath=ancestor::section[1]').screenshot({ path: `${SHOTS}/histories.png` });
+  await page.locator('#schematic').locator('xpath=ancestor::section[1]').screenshot({ path: `${SHOTS}/mechanism.png` });
+  await page.locator('#controls').screenshot({ path: `${SHOTS}/controls.png` });
+});
+
+test('the curves come from the worker pool and end in the "done" state', async ({ page }) => {
+  await open(page);
+  const box = page.locator('#box-eta');
+  await expect(box).toHaveAttribute('data-sweep-state', /running|done/);
+  await sweepDone(page);
+  const curves = await page.evaluate(() => {
+    const c = window.vibromotor.curves;
+    return c && { n: c.omegas.length, eta: Array.from(c.primary.eta), omegas: Array.from(c.omegas) };
+  });
+  expect(curves).not.toBeNull();
+  const points = Number(await page.locator('#param-omega-points').inputValue());
+  expect(curves.n).toBe(points);
+  // One curve point checked against the native engine (the sweep may start Newton from its
+  // neighbour, so agreement is to the steady-state tolerance rather than to rounding).
+  const k = Math.floor(curves.n / 3);
+  const c = native(curves.omegas[k]);
+  expect(Math.abs(curves.eta[k] - c.eta) / Math.abs(c.eta), `η at ω = ${curves.omegas[k]}`).toBeLessThan(1e-6);
+});
+
+test('the schematic animates when played (JS drives the render loop)', async ({ page }) => {
+  await open(page);
+  const before = await canvasInfo(page, 'schematic');
+  await page.locator('#anim-play').click();
+  await expect(page.locator('#anim-play')).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(async () => (await canvasInfo(page, 'schematic')).digest, { message: 'the schematic moves' }).not.toBe(before.digest);
+  await page.locator('#anim-play').click();
+  await expect(page.locator('#anim-play')).toHaveAttribute('aria-pressed', 'false');
+});
