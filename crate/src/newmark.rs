@@ -190,7 +190,18 @@ impl Stepper {
     #[inline(always)]
     pub fn step(&self, state: &mut State) -> bool {
         let engaged = state.v1 > state.v2;
-        let m = &self.modes[usize::from(engaged)];
+        // A branch rather than an index keeps the coefficient loads off the step-to-step
+        // dependency chain: the mode holds for hundreds of steps, so the branch predicts well.
+        if engaged {
+            self.step_in(state, &self.modes[1]);
+        } else {
+            self.step_in(state, &self.modes[0]);
+        }
+        engaged
+    }
+
+    #[inline(always)]
+    fn step_in(&self, state: &mut State, m: &Mode) {
         let (dt, hd, q) = (self.dt, self.half_dt, self.quarter_dt2);
         let u1p = state.u1 + dt * state.v1 + q * state.a1;
         let u2p = state.u2 + dt * state.v2 + q * state.a2;
@@ -198,8 +209,9 @@ impl Stepper {
         let v2p = state.v2 + hd * state.a2;
         let sin = state.sin * self.rot_cos + state.cos * self.rot_sin;
         let cos = state.cos * self.rot_cos - state.sin * self.rot_sin;
-        let r1 = self.amplitude * sin - m.c11 * v1p - m.c12 * v2p - self.k11 * u1p;
-        let r2 = self.f2 - m.c12 * v1p - m.c22 * v2p;
+        // Grouped as a tree so that the sums do not form one long serial chain.
+        let r1 = (self.amplitude * sin - self.k11 * u1p) - (m.c11 * v1p + m.c12 * v2p);
+        let r2 = self.f2 - (m.c12 * v1p + m.c22 * v2p);
         let a1 = m.i11 * r1 + m.i12 * r2;
         let a2 = m.i21 * r1 + m.i22 * r2;
         state.u1 = u1p + q * a1;
@@ -211,7 +223,6 @@ impl Stepper {
         state.sin = sin;
         state.cos = cos;
         state.t += dt;
-        engaged
     }
 
     /// Takes `steps` steps, adding the trapezoidal-rule integrals of each step to `sums`.
