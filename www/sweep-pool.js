@@ -17,7 +17,8 @@
  * step), so the ω list is cut into small interleaved chunks (chunk k takes points k, k+K, …),
  * which cost about the same, and handed out one by one to whichever worker is free. Small
  * chunks also make progress fine-grained and cancellation quick: a cancelled job's chunks that
- * a worker has not started are dropped, so at most the chunk in hand is wasted.
+ * a worker has not started are dropped, so at most the chunk in hand is wasted. With
+ * `settings.warm_start` the chunks are runs of neighbouring ω instead (see `contiguous`).
  */
 
 /** The fields of a result, in the order of the blocks the engine packs. */
@@ -65,6 +66,40 @@ function interleave(n, count) {
   return chunks;
 }
 
+/**
+ * A rough relative cost of one ω, only to balance chunks: the automatic step makes a period
+ * cost about max(1, 1/ω) times the steps of a period at ω = 1.
+ */
+function roughCost(omega) {
+  return Math.max(1, 1 / Math.max(omega, 1e-6));
+}
+
+/**
+ * Cuts the ω list into `count` runs of neighbouring ω (in ascending ω) of about equal rough
+ * cost, the costliest first. Used with `settings.warm_start`, where the engine starts each ω
+ * from the previous one's steady state: that saves periods only between close ω (measured on
+ * SWEEP-120: 0.80 M steps in contiguous chunks of 8 against 0.93 M cold, but 1.7 M when the
+ * neighbours in a chunk are 30 points apart).
+ */
+function contiguous(omegas, count) {
+  const order = Array.from(omegas.keys()).sort((i, j) => omegas[i] - omegas[j]);
+  const total = order.reduce((sum, i) => sum + roughCost(omegas[i]), 0);
+  const chunks = [];
+  let indices = [];
+  let cost = 0;
+  for (const i of order) {
+    indices.push(i);
+    cost += roughCost(omegas[i]);
+    if (cost >= total / count && chunks.length < count - 1) {
+      chunks.push(indices);
+      indices = [];
+      cost = 0;
+    }
+  }
+  if (indices.length > 0) chunks.push(indices);
+  return chunks;
+}
+
 /** One sweep request: its chunks, what has come back, and how its promise settles. */
 class Job {
   constructor(pool, { params, settings, omegas, onProgress }) {
@@ -75,7 +110,7 @@ class Job {
     this.started = performance.now();
     const n = this.omegas.length;
     const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
-    this.chunks = interleave(n, count);
+    this.chunks = this.settings.warm_start ? contiguous(this.omegas, count) : interleave(n, count);
     this.next = 0;
     this.done = 0;
     this.steps = 0;
@@ -194,6 +229,8 @@ export class SweepPool {
   /** Settles `job` as cancelled and tells the workers to drop its chunks they hold. */
   cancel(job) {
     if (job.settled) return;
+    // A superseded job is often dropped unawaited; its cancellation is no error to report.
+    job.promise.catch(() => {});
     job.finish(abortError());
     this.forget(job);
   }

@@ -10,21 +10,27 @@ use crate::{sweep_omegas, Params, Settings, Sweep};
 /// omega, mean_v2, a_n, a_v, eta, energy_residual, periods, converged (1 or 0).
 pub const BLOCKS: usize = 8;
 
+/// serde_wasm_bindgen's message without the "Error: " its JavaScript error prints first.
+fn serde_message(e: serde_wasm_bindgen::Error) -> String {
+    let text = e.to_string();
+    text.strip_prefix("Error: ").unwrap_or(&text).to_owned()
+}
+
 /// Reads the parameters and settings from JavaScript objects; missing fields take the paper's
-/// defaults (both structs are `serde(default)`), and a field of the wrong type is reported by
-/// name so that the page can show it.
+/// defaults (both structs are `serde(default)`), and a value of the wrong type is refused with
+/// serde's message (e.g. `invalid params: invalid type: string "x", expected f64`).
 fn read(params: JsValue, settings: JsValue) -> Result<(Params, Settings), JsValue> {
     let params: Params = if params.is_undefined() || params.is_null() {
         Params::default()
     } else {
         serde_wasm_bindgen::from_value(params)
-            .map_err(|e| JsValue::from_str(&format!("invalid params: {e}")))?
+            .map_err(|e| JsValue::from_str(&format!("invalid params: {}", serde_message(e))))?
     };
     let settings: Settings = if settings.is_undefined() || settings.is_null() {
         Settings::default()
     } else {
         serde_wasm_bindgen::from_value(settings)
-            .map_err(|e| JsValue::from_str(&format!("invalid settings: {e}")))?
+            .map_err(|e| JsValue::from_str(&format!("invalid settings: {}", serde_message(e))))?
     };
     Ok((params, settings))
 }
