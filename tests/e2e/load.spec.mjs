@@ -27,6 +27,7 @@ test('the release build loads, draws every chart and matches the native engine',
     // Axes, labels and curves: a drawn chart has a good share of non-background pixels.
     expect(info.inked, `#${id} is drawn`).toBeGreaterThan(0.01 * info.width * info.height);
   }
+  await page.screenshot({ path: `${SHOTS}/page.png` });
   await page.screenshot({ path: `${SHOTS}/page-defaults.png`, fullPage: true });
   await page.locator('#curves').screenshot({ path: `${SHOTS}/curves.png` });
   await page.locator('#chart-u1').locator('xpath=ancestor::section[1]').screenshot({ path: `${SHOTS}/histories.png` });
