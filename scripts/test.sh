@@ -40,7 +40,7 @@ run_build() {
 run_e2e() {
   [ -f dist/www/pkg/vibromotor_bg.wasm ] || die "no release build in dist/: run scripts/test.sh build first"
   [ -x target/release/vibromotor ] || die "no target/release/vibromotor: run scripts/test.sh build first"
-  playwright test
+  playwright test -c tests/playwright.config.mjs
 }
 
 for stage in "${STAGES[@]}"; do
