@@ -67,6 +67,10 @@ export function addPngButtons(canvases, prefix = 'vibromotor') {
     button.addEventListener('click', () => {
       canvas.toBlob((blob) => blob && download(`${prefix}-${canvas.id.replace(/^chart-/, '')}.png`, blob), 'image/png');
     });
-    canvas.parentElement.append(button);
+    // A wrapper the size of the canvas anchors the button to the canvas's own corner.
+    const wrap = document.createElement('div');
+    wrap.className = 'canvas-wrap';
+    canvas.replaceWith(wrap);
+    wrap.append(canvas, button);
   }
 }

@@ -15,7 +15,7 @@ import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
 import { Schematic } from './schematic.js';
 import { addPngButtons, download, historyCsv, sweepCsv } from './export.js';
-import { showReadouts, showWarnings, modelNames } from './readouts.js';
+import { showReadouts, showWarnings, modelNames, fmt } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
@@ -138,7 +138,7 @@ async function main() {
 
   const labelOf = (name) => {
     const c = control(name);
-    return c ? `${c.sym} (${c.label})` : name;
+    return c ? `${c.sym} — ${c.label}` : name;
   };
 
   /** A control's edit: a parsed number, null for text that is not one, undefined for Escape. */
@@ -233,6 +233,12 @@ async function main() {
     panel.enable('dt', !state.dtAuto);
     if (state.dtAuto && result) panel.show('dt', result.summary.dt);
     rule.disabled = state.model === 'clutch';
+    const names = modelNames(state);
+    for (const legend of document.querySelectorAll('[data-overlay-legend]')) {
+      legend.hidden = state.model !== 'both';
+      legend.querySelector('[data-name="primary"]').textContent = names[0];
+      legend.querySelector('[data-name="overlay"]').textContent = names[1];
+    }
   }
 
   // Presets: the paper's parameters keep the page's other choices; the figures set ω too.
@@ -379,6 +385,7 @@ async function main() {
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
       sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
+      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods of T = 2π/ω = ${fmt(period)}, time step ${fmt(h.dt)}, ${h.samples} samples shown`;
       sim.draw_phase($('chart-phase'));
       showReadouts(result, state);
       schematic.setData(sim.history_series(), { omega: state.omega, a: state.a, f2: state.f2 });

@@ -223,7 +223,10 @@ export class Schematic {
     ctx.fillText('2', x2 + m2w / 2 - 5, y2 + 6);
     ctx.font = '14px sans-serif';
     ctx.fillText('h₂ (friction with the ground)', x2 + m2w + 10, groundY - 6);
-    if (d.f2 !== 0) arrow(ctx, x2 - 10, x2 - 10 - Math.sign(d.f2) * 50, y2, 'f₂', '#6a4fb0');
+    // f2 acts along +u (to the right) when positive: drawn pushing on the mass's left face,
+    // or pulling it back when negative.
+    if (d.f2 > 0) arrow(ctx, x2 - 60, x2 - 4, y2, 'f₂', '#6a4fb0');
+    else if (d.f2 < 0) arrow(ctx, x2 - 4, x2 - 60, y2, 'f₂', '#6a4fb0');
 
     // The one-way coupling from mass 1 to mass 2.
     ctx.save();

@@ -156,16 +156,16 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(js_err)?;
-    let width = theme.px(2.5);
+    // The overlay goes on top, thinner, so that where the models agree both stay visible.
+    for run in finite_runs(curve.omegas, curve.values) {
+        cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(theme.px(2.5))))
+            .map_err(js_err)?;
+    }
     if let Some((o, _, _)) = curve.overlay {
         for run in finite_runs(curve.omegas, o) {
-            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(width)))
+            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(theme.px(1.5))))
                 .map_err(js_err)?;
         }
-    }
-    for run in finite_runs(curve.omegas, curve.values) {
-        cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(width)))
-            .map_err(js_err)?;
     }
     if let Some((w, v, o)) = curve.marker {
         if (lo..=hi).contains(&w) {
@@ -186,14 +186,23 @@ where
         // The current values, printed in the top-left corner of the plot area.
         let mut text = format!("ω = {}: {} = {}", value(w), curve.kind.symbol(), value(v));
         if let (Some(o), Some((_, _, name))) = (o, curve.overlay) {
-            text.push_str(&format!("  ({name}: {})", value(o)));
+            // The first word of the model's name ("ideal clutch …" → "clutch") keeps the
+            // read-out short enough for the small charts.
+            let short = if name.contains("clutch") {
+                "clutch"
+            } else {
+                "penalty"
+            };
+            text.push_str(&format!("  ({short}: {})", value(o)));
         }
         let offset = (theme.px(6.0) as i32, theme.px(4.0) as i32);
         let label =
             EmptyElement::at((lo, y1)) + Text::new(text, offset, theme.font(15.0).color(&MARKER));
         cc.plotting_area().draw(&label).map_err(js_err)?;
     }
-    if let Some((_, primary_name, overlay_name)) = curve.overlay {
+    // Only the large efficiency chart carries a legend: on the small ones it would hide the
+    // curves, and the page shows the colours' meaning above the charts.
+    if let (Some((_, primary_name, overlay_name)), Kind::Eta) = (curve.overlay, curve.kind) {
         let a = cc
             .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
             .map_err(js_err)?;

@@ -29,8 +29,8 @@ pub struct TimeChart<'a> {
     pub primary: Series<'a>,
     /// Whether the coupling is engaged at each sample of the primary series.
     pub engaged: &'a [bool],
-    /// The overlaid model's series, with the legend names of both, when overlaying.
-    pub overlay: Option<(Series<'a>, &'a str, &'a str)>,
+    /// The overlaid model's series, when overlaying.
+    pub overlay: Option<Series<'a>>,
     /// The time window shown, [from, to].
     pub window: (f64, f64),
 }
@@ -81,8 +81,8 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue>
     let p = chart.primary;
     let pr = window_indices(p.t, from, to);
     let mut ys: Vec<f64> = p.y[pr.clone()].to_vec();
-    let or = chart.overlay.map(|(o, _, _)| window_indices(o.t, from, to));
-    if let (Some((o, _, _)), Some(r)) = (chart.overlay, or.clone()) {
+    let or = chart.overlay.map(|o| window_indices(o.t, from, to));
+    if let (Some(o), Some(r)) = (chart.overlay, or.clone()) {
         ys.extend_from_slice(&o.y[r]);
     }
     let (y0, y1) = padded_range(ys);
@@ -117,43 +117,18 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue>
         .draw()
         .map_err(js_err)?;
 
-    let width = theme.px(2.0);
-    let mut legend = None;
-    if let (Some((o, primary_name, overlay_name)), Some(r)) = (chart.overlay, or) {
-        for run in finite_runs(&o.t[r.clone()], &o.y[r.clone()]) {
-            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(width)))
+    // The overlay goes on top, thinner, so that where the models agree both stay visible;
+    // the page's legend says which colour is which model.
+    let (wide, thin) = (theme.px(2.5), theme.px(1.5));
+    for run in finite_runs(&p.t[pr.clone()], &p.y[pr]) {
+        cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(wide)))
+            .map_err(js_err)?;
+    }
+    if let (Some(o), Some(r)) = (chart.overlay, or) {
+        for run in finite_runs(&o.t[r.clone()], &o.y[r]) {
+            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(thin)))
                 .map_err(js_err)?;
         }
-        legend = Some((primary_name, overlay_name));
-    }
-    for (k, run) in finite_runs(&p.t[pr.clone()], &p.y[pr])
-        .into_iter()
-        .enumerate()
-    {
-        let s = cc
-            .draw_series(LineSeries::new(run, PRIMARY.stroke_width(width)))
-            .map_err(js_err)?;
-        if k == 0 {
-            if let Some((name, _)) = legend {
-                s.label(name).legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], PRIMARY.stroke_width(3))
-                });
-            }
-        }
-    }
-    if let Some((_, overlay_name)) = legend {
-        // An empty series carries the overlay's legend entry.
-        cc.draw_series(LineSeries::new(std::iter::empty::<(f64, f64)>(), OVERLAY))
-            .map_err(js_err)?
-            .label(overlay_name)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], OVERLAY.stroke_width(3)));
-        cc.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(theme.font(13.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .draw()
-            .map_err(js_err)?;
     }
     root.present().map_err(js_err)
 }

@@ -60,8 +60,10 @@ pub fn draw(
         .draw()
         .map_err(js_err)?;
 
-    for (orbit, colour) in &orbits {
+    for (k, (orbit, colour)) in orbits.iter().enumerate() {
         let colour = *colour;
+        // The overlay goes on top, thinner, so that where the models agree both stay visible.
+        let bold = theme.px(if k == 0 { 3.5 } else { 1.8 });
         let n = orbit.t.len().min(orbit.u1.len()).min(orbit.v1.len());
         if n == 0 {
             continue;
@@ -79,7 +81,7 @@ pub fn draw(
         let mut first = true;
         for run in finite_runs(&orbit.u1[last..n], &orbit.v1[last..n]) {
             let s = cc
-                .draw_series(LineSeries::new(run, colour.stroke_width(theme.px(3.0))))
+                .draw_series(LineSeries::new(run, colour.stroke_width(bold)))
                 .map_err(js_err)?;
             if first && overlay.is_some() {
                 s.label(orbit.name).legend(move |(x, y)| {

@@ -327,10 +327,6 @@ impl Simulator {
         let rel =
             |h: &History| -> Vec<f64> { h.v1.iter().zip(&h.v2).map(|(a, b)| a - b).collect() };
         let (hw, ow) = (rel(h), o.map(rel));
-        let names = (
-            model_name(self.settings.model),
-            model_name(self.overlay_settings().model),
-        );
         let charts: [Panel; 5] = [
             (
                 u1,
@@ -370,7 +366,7 @@ impl Simulator {
         ];
         for (canvas, title, y_desc, y, oy) in charts {
             let overlay = match (o, oy) {
-                (Some(o), Some(oy)) => Some((Series { t: &o.t, y: oy }, names.0, names.1)),
+                (Some(o), Some(oy)) => Some(Series { t: &o.t, y: oy }),
                 _ => None,
             };
             time_chart::draw(
