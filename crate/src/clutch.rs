@@ -11,7 +11,9 @@ use crate::error::Error;
 use crate::model::Params;
 use crate::newmark::Integrals;
 use crate::settings::{check_omega, Settings};
-use crate::steady::Periodic;
+use nalgebra::{DMatrix, DVector};
+
+use crate::steady::{Jump, Periodic};
 
 /// The clutch model's state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -222,8 +224,37 @@ impl Clutch {
     }
 }
 
+impl Clutch {
+    /// The free coordinates of a boundary state: (u1, v) while locked, (u1, v1, v2) when free.
+    fn coordinates(&self, s: &ClutchState) -> DVector<f64> {
+        if s.locked {
+            DVector::from_column_slice(&[s.u1, s.v1])
+        } else {
+            DVector::from_column_slice(&[s.u1, s.v1, s.v2])
+        }
+    }
+
+    /// The state at `like`'s time, mode and u2 with the given coordinates, its accelerations
+    /// from the equations of motion.
+    fn state_at(&self, like: &ClutchState, x: &DVector<f64>) -> ClutchState {
+        let v2 = if like.locked { x[1] } else { x[2] };
+        let mut s = ClutchState {
+            u1: x[0],
+            v1: x[1],
+            v2,
+            ..*like
+        };
+        self.set_accelerations(&mut s);
+        s
+    }
+}
+
 impl Periodic for Clutch {
     type State = ClutchState;
+
+    fn jump_cost(&self) -> u32 {
+        3
+    }
 
     fn steps_per_period(&self) -> u64 {
         self.steps
@@ -265,10 +296,50 @@ impl Periodic for Clutch {
 
     fn jump(
         &self,
-        _before: &ClutchState,
-        _after: &mut ClutchState,
+        before: &ClutchState,
+        after: &mut ClutchState,
         _runs: &[crate::newmark::Segment],
-    ) -> bool {
-        false
+    ) -> Jump {
+        // The boundary must be in the same mode at both ends, else the coordinates differ.
+        if before.locked != after.locked {
+            return Jump::Skipped { extra_periods: 0 };
+        }
+        let x0 = self.coordinates(before);
+        let p0 = self.coordinates(after);
+        let d = x0.len();
+        let scale = x0
+            .iter()
+            .chain(p0.iter())
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(1e-12);
+        let mut jacobian = DMatrix::<f64>::zeros(d, d);
+        let mut scratch = Integrals::default();
+        for j in 0..d {
+            let h = 1e-7 * scale;
+            let mut x = x0.clone();
+            x[j] += h;
+            let mut s = self.state_at(before, &x);
+            self.period(&mut s, &mut scratch, None);
+            if s.locked != after.locked {
+                return Jump::Skipped {
+                    extra_periods: j as u32 + 1,
+                };
+            }
+            jacobian.set_column(j, &((self.coordinates(&s) - &p0) / h));
+        }
+        let extra_periods = d as u32;
+        // Newton on F(x) = P(x) − x: x* = x₀ − (J − I)⁻¹ F(x₀).
+        let Some(step) = (jacobian - DMatrix::identity(d, d))
+            .lu()
+            .solve(&(&p0 - &x0))
+        else {
+            return Jump::Impossible;
+        };
+        let x = &x0 - step;
+        if !x.iter().all(|v| v.is_finite()) {
+            return Jump::Impossible;
+        }
+        *after = self.state_at(after, &x);
+        Jump::Done { extra_periods }
     }
 }

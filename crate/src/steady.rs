@@ -14,6 +14,10 @@
 //! *check*: convergence is still detected, never assumed. The coupling force vanishes where the
 //! mode switches, so the split steps change Φ only slightly and Newton still converges fast.
 //! Should a jump not reduce the change, the solver falls back to plain periods.
+//!
+//! The ideal clutch's period map has true kinks where the masses lock (the acceleration jumps
+//! there), so its Jacobian is built by finite differences instead, two or three extra periods
+//! per jump, counted in the reported work.
 
 use nalgebra::SVector;
 
@@ -47,9 +51,22 @@ pub(crate) trait Periodic {
     fn periodic_part(&self, state: &Self::State) -> [f64; 3];
     /// The displacement of mass 2.
     fn u2(&self, state: &Self::State) -> f64;
+    /// Periods a jump integrates besides the one it follows (0 where the Jacobian comes free).
+    fn jump_cost(&self) -> u32;
     /// Jumps from `after` (reached from `before` over one period with the given mode runs) to
-    /// the fixed point of the period map; returns false where that is not possible.
-    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> bool;
+    /// the fixed point of the period map, or says why not.
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> Jump;
+}
+
+/// The outcome of a Newton jump.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Jump {
+    /// Jumped; `extra_periods` periods were integrated to build the Jacobian.
+    Done { extra_periods: u32 },
+    /// Not this time (the coupling mode at the boundary is still changing); try next period.
+    Skipped { extra_periods: u32 },
+    /// The map's Jacobian is singular or the jump not finite: continue with plain periods.
+    Impossible,
 }
 
 /// The relative change of the periodic part between two boundaries, each component against
@@ -105,6 +122,8 @@ pub(crate) fn solve<P: Periodic>(
     let mut runs = Vec::new();
     let mut last_change = f64::INFINITY;
     let mut jumped = false;
+    // Periods integrated only to build a Jacobian: they count as work done.
+    let mut extra = 0u32;
     for k in 1..=max_periods {
         let before = state;
         let mut sums = Integrals::default();
@@ -129,8 +148,8 @@ pub(crate) fn solve<P: Periodic>(
                 n,
                 integrator.chatter_bound(),
             );
-            c.periods = k;
-            c.steps = u64::from(k) * n;
+            c.periods = k + extra;
+            c.steps = u64::from(k + extra) * n;
             c.converged = converged;
             c.change = change;
             return Ok((c, state));
@@ -138,11 +157,26 @@ pub(crate) fn solve<P: Periodic>(
         if accelerate {
             // A jump that did not reduce the change means the mode sequence is still moving
             // (or the map is not contracting): continue with plain periods.
+            // Plain periods shrink the change by about change/last_change each; where they
+            // would reach the tolerance in no more periods than a jump costs, jumping is waste.
+            let ratio = change / last_change;
+            let plain_periods = (settings.tolerance / change).ln() / ratio.ln();
+            let cost = integrator.jump_cost();
+            let worth_it = cost == 0 || (ratio < 1.0 && plain_periods > f64::from(cost + 1));
             if jumped && change >= last_change {
                 accelerate = false;
+            } else if !worth_it {
+                jumped = false;
             } else {
-                jumped = integrator.jump(&before, &mut state, &runs);
-                accelerate = jumped;
+                jumped = false;
+                match integrator.jump(&before, &mut state, &runs) {
+                    Jump::Done { extra_periods } => {
+                        jumped = true;
+                        extra += extra_periods;
+                    }
+                    Jump::Skipped { extra_periods } => extra += extra_periods,
+                    Jump::Impossible => accelerate = false,
+                }
             }
         }
         last_change = change;
@@ -197,6 +231,10 @@ fn power(m: &StepMatrix, mut k: u64) -> StepMatrix {
 
 impl Periodic for Penalty {
     type State = crate::newmark::State;
+
+    fn jump_cost(&self) -> u32 {
+        0
+    }
 
     fn steps_per_period(&self) -> u64 {
         self.steps
@@ -254,7 +292,7 @@ impl Periodic for Penalty {
         s.u2
     }
 
-    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> bool {
+    fn jump(&self, before: &Self::State, after: &mut Self::State, runs: &[Segment]) -> Jump {
         let dt = self.stepper.dt;
         let whole = [
             self.stepper.step_matrix(false, dt),
@@ -275,14 +313,14 @@ impl Periodic for Penalty {
         let x0 = dynamic_part(before);
         let x1 = dynamic_part(after);
         let Some(d) = (StepMatrix::identity() - phi).lu().solve(&(x1 - x0)) else {
-            return false;
+            return Jump::Impossible;
         };
         let x = x0 + d;
         if !x.iter().all(|v| v.is_finite()) {
-            return false;
+            return Jump::Impossible;
         }
         (after.u1, after.v1, after.a1, after.v2, after.a2) = (x[0], x[1], x[2], x[3], x[4]);
-        true
+        Jump::Done { extra_periods: 0 }
     }
 }
 

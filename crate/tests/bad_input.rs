@@ -2,7 +2,10 @@
 
 use proptest::prelude::*;
 use vibromotor::known::paper;
-use vibromotor::{characteristics, history, sweep, Error, Grid, Initial, Model, Params, Settings};
+use vibromotor::{
+    characteristics, characteristics_from, history, sweep, sweep_omegas, Error, Grid, Initial,
+    Model, Params, Settings,
+};
 
 #[test]
 fn each_bad_parameter_is_named_with_its_value() {
@@ -218,6 +221,16 @@ proptest! {
     #[test]
     fn sweep_never_panics(p in any_params(), lo in any_f64(), hi in any_f64(), points in 0usize..4, log in any::<bool>(), s in any_settings()) {
         let _ = sweep(&p, &Grid { omega_min: lo, omega_max: hi, points, log }, &s);
+    }
+
+    #[test]
+    fn sweep_of_any_omegas_never_panics(p in any_params(), omegas in prop::collection::vec(any_f64(), 0..4), s in any_settings()) {
+        let _ = sweep_omegas(&p, &omegas, &s);
+    }
+
+    #[test]
+    fn warm_start_from_any_state_never_panics(p in any_params(), omega in any_f64(), s in any_settings(), warm in proptest::array::uniform4(any_f64())) {
+        let _ = characteristics_from(&p, omega, &s, Some(warm));
     }
 
     #[test]

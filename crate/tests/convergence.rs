@@ -186,3 +186,32 @@ fn warm_start_sweep_agrees_with_cold_sweep() {
         );
     }
 }
+
+#[test]
+fn clutch_newton_by_finite_differences_agrees_with_plain_periods_and_saves_work() {
+    let clutch = Settings {
+        model: vibromotor::Model::Clutch,
+        ..Settings::default()
+    };
+    for omega in [0.5, 1.0, 3.0, 5.0] {
+        let newton = characteristics(&paper(), omega, &clutch).unwrap();
+        let plain = characteristics(
+            &paper(),
+            omega,
+            &Settings {
+                accelerate: false,
+                ..clutch
+            },
+        )
+        .unwrap();
+        assert!(newton.converged && plain.converged);
+        // The periods integrated for the Jacobian are counted too.
+        assert!(
+            newton.steps < plain.steps,
+            "ω = {omega}: {} vs {}",
+            newton.steps,
+            plain.steps
+        );
+        assert!((newton.eta / plain.eta - 1.0).abs() < 1e-8, "ω = {omega}");
+    }
+}
