@@ -155,7 +155,7 @@ export async function measurePage(browser, url, { loads = 5, inputs = 60, gap = 
       out.longtask = {
         longest: during.reduce((m, t) => Math.max(m, t.duration), 0),
         count: during.length,
-        sweeps: `${inputs + 1} inputs`,
+        sweeps: inputs + 1,
         all: longtasks,
       };
     }

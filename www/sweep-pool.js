@@ -36,8 +36,13 @@ export const FIELDS = [
 /** Chunks handed to one worker ahead of time, so that it never waits for the next message. */
 const DEPTH = 2;
 
-/** Chunks per worker a job is cut into, at the least: enough for the load to balance. */
-const CHUNKS_PER_WORKER = 8;
+/**
+ * Chunks per worker a job is cut into, at the least: enough for the load to balance and for
+ * progress to move, few enough that the workers rarely go back to their event loop, which on
+ * a busy machine costs up to a millisecond each time (SWEEP-120 on 2 workers at load 4.6: 14 ms
+ * with 3 chunks per worker against 17–19 ms with 8).
+ */
+const CHUNKS_PER_WORKER = 4;
 
 /** The most points in one chunk, so that a long sweep still reports progress often. */
 const MAX_CHUNK_POINTS = 8;
