@@ -23,8 +23,15 @@ const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n'
 /** Fields whose change leaves the curves as they are (they depend on neither). */
 const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
 
-/** The text of anything thrown: the engine throws Errors; a worker may send strings. */
-const messageOf = (e) => (typeof e === 'string' ? e : e?.message ?? String(e));
+/**
+ * The text of anything thrown: the engine throws Errors with its message; a panic in Rust
+ * arrives as an opaque trap, whose real message the engine keeps for `last_panic()`.
+ */
+const messageOf = (e) => {
+  const panic = e instanceof WebAssembly.RuntimeError ? wasm.last_panic?.() : undefined;
+  if (panic) return `internal error in the engine: ${panic}`;
+  return typeof e === 'string' ? e : e?.message ?? String(e);
+};
 
 /** Shows a message that replaces the page when the engine cannot even load. */
 function fatal(text) {
@@ -233,6 +240,8 @@ async function main() {
     panel.enable('dt', !state.dtAuto);
     if (state.dtAuto && result) panel.show('dt', result.summary.dt);
     rule.disabled = state.model === 'clutch';
+    // The ideal clutch is the λ → ∞ limit: λ means nothing to it.
+    panel.enable('lambda', state.model !== 'clutch');
     const names = modelNames(state);
     for (const legend of document.querySelectorAll('[data-overlay-legend]')) {
       legend.hidden = state.model !== 'both';

@@ -3,8 +3,9 @@
 //! # JavaScript API
 //!
 //! ```js
-//! import init, { Simulator, sweep_packed } from './pkg/vibromotor.js';
-//! await init();                       // also installs the panic hook (panics → console.error)
+//! import init, { Simulator, sweep_packed, last_panic } from './pkg/vibromotor.js';
+//! await init();                       // also installs the panic hook (panics → console.error;
+//!                                     //   last_panic() returns the message, or undefined)
 //! const sim = new Simulator();        // the paper's parameters (13)–(14), ω = 0.1
 //! sim.set_params({ mu: 2, lambda: 100, initial: { v1: 0.05 } }); // missing fields: defaults
 //! sim.set_settings({ model: 'penalty', dt: null });   // 'penalty' | 'clutch'; dt null = automatic
@@ -43,11 +44,27 @@ use crate::charts::phase::{self, Orbit};
 use crate::{characteristics, history, Characteristics, History, Model};
 use crate::{Error, Params, Settings};
 
-/// Installs the panic hook, so a panic in Rust reaches the console as a readable message
-/// instead of an opaque "unreachable" trap.
+thread_local! {
+    /// The message of the last panic, kept so the page can show it: JavaScript itself only
+    /// sees an opaque "unreachable" trap.
+    static LAST_PANIC: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Installs the panic hook: a panic in Rust reaches the console as a readable message (via
+/// console_error_panic_hook) and is kept for [`last_panic`].
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        LAST_PANIC.with(|p| *p.borrow_mut() = Some(info.to_string()));
+    }));
+}
+
+/// The message of the last panic in Rust, if any, so the page can show it instead of a dead
+/// canvas.
+#[wasm_bindgen]
+pub fn last_panic() -> Option<String> {
+    LAST_PANIC.with(|p| p.borrow().clone())
 }
 
 /// An engine error as a JavaScript `Error` carrying the engine's readable message.
