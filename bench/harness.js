@@ -19,8 +19,12 @@ const BASELINE_RUNS = Number(query.get('baselineRuns') ?? 5);
 /** Untimed runs first, so that the engine's code is compiled by the optimising tier. */
 const WARMUP = 3;
 
-/** The paper's settings for the engine: automatic dt, steady state by Newton. */
-const SETTINGS = {};
+/**
+ * The engine's settings: its defaults (automatic dt, steady state by Newton), as the page
+ * sends them, unless `?settings={json}` overrides some, to try a variant against the same
+ * reference.
+ */
+const SETTINGS = JSON.parse(query.get('settings') ?? '{}');
 /** The reference: a step ten times finer than the automatic one and a tight tolerance. */
 const REFERENCE_SETTINGS = { dt: 0.0005, tolerance: 1e-11 };
 
@@ -68,7 +72,7 @@ async function timePool(pool, omegas, runs) {
 
 async function main() {
   const omegas = sweep120();
-  const out = { runs: RUNS, baselineRuns: BASELINE_RUNS, cores: navigator.hardwareConcurrency };
+  const out = { runs: RUNS, baselineRuns: BASELINE_RUNS, cores: navigator.hardwareConcurrency, settings: SETTINGS };
 
   const pool = new SweepPool();
   await pool.ready;

@@ -5,6 +5,8 @@
  * PASS/MISS beside each target.
  *
  *   node bench/run.mjs [--runs 15] [--loads 5] [--inputs 60] [--json out.json]
+ *                      [--settings '{"tolerance":1e-7}']   (engine settings to try in SWEEP-120)
+ *                      [--no-page]   (SWEEP-120 only, without the page measurements)
  *
  * Build first (scripts/bench.sh does): `npm run build` (wasm-pack --release into www/pkg, then
  * dist/). Playwright comes from `playwright-core` (or `@playwright/test`) in
@@ -64,13 +66,15 @@ async function chromiumLauncher() {
 }
 
 /** Runs bench/index.html to completion and returns its figures. */
-async function runHarness(browser, base, runs) {
+async function runHarness(browser, base, runs, settings) {
   const page = await browser.newPage();
   page.on('console', (m) => {
     if (m.type() === 'error') console.error(`[harness] ${m.text()}`);
   });
   page.on('pageerror', (e) => console.error(`[harness] ${e.message}`));
-  await page.goto(`${base}/bench/index.html?runs=${runs}`);
+  const query = new URLSearchParams({ runs: String(runs) });
+  if (settings) query.set('settings', settings);
+  await page.goto(`${base}/bench/index.html?${query}`);
   await page.waitForFunction(() => document.body && document.body.dataset.done, null, {
     timeout: 600_000,
     polling: 200,
@@ -109,6 +113,7 @@ async function main() {
   const loads = Number(option('loads', 5));
   const inputs = Number(option('inputs', 60));
   const jsonOut = option('json', null);
+  const settings = option('settings', null);
 
   // Two cores shared with whatever else runs: the load average says how far to trust the figures.
   const loadBefore = loadavg()[0];
@@ -130,8 +135,10 @@ async function main() {
   let h;
   let p;
   try {
-    h = await runHarness(browser, base, runs);
-    p = await measurePage(browser, pageUrl, { loads, inputs });
+    h = await runHarness(browser, base, runs, settings);
+    p = process.argv.includes('--no-page')
+      ? { loadNote: 'skipped', redrawNote: 'skipped', longtaskNote: 'skipped' }
+      : await measurePage(browser, pageUrl, { loads, inputs });
   } finally {
     await browser.close();
     server.close();
@@ -141,6 +148,7 @@ async function main() {
   const ratio = h.baselineMs / h.oursMs;
   const accurate = (e) => e && e.error <= 1e-4;
   const rows = [
+    ...(settings ? [['engine settings tried', settings, '', '']] : []),
     ['SWEEP-120 wasm, worker pool (median)', `${fmt.ms(h.oursMs)} (min ${fmt.ms(h.oursMinMs)}, max ${fmt.ms(h.oursMaxMs)}; ${h.runs} runs, ${h.workers} workers)`, '≤ 25 ms', verdict(h.oursMs <= 25)],
     ['  workers busy in the engine (summed)', `${fmt.ms(h.oursBusyMs)} = ${((100 * h.oursBusyMs) / (h.oursMs * h.workers)).toFixed(0)} % of ${h.workers} × wall`, '', ''],
     ['SWEEP-120 wasm, one worker (median)', `${fmt.ms(h.singleMs)} (busy ${fmt.ms(h.singleBusyMs)})`, '', ''],
