@@ -7,6 +7,7 @@
  *   node bench/run.mjs [--runs 15] [--loads 5] [--inputs 60] [--json out.json]
  *                      [--settings '{"tolerance":1e-7}']   (engine settings to try in SWEEP-120)
  *                      [--no-page]   (SWEEP-120 only, without the page measurements)
+ *                      [--native criterion.log]   (criterion's output, for the native rows)
  *
  * Build first (scripts/bench.sh does): `npm run build` (wasm-pack --release into www/pkg, then
  * dist/). Playwright comes from `playwright-core` (or `@playwright/test`) in
@@ -93,6 +94,33 @@ const fmt = {
   kb: (v) => `${(v / 1024).toFixed(1)} KB`,
 };
 
+/** A criterion figure such as "13.195 ms" or "75.785 Melem/s" in ms or elements per second. */
+function criterionValue(text) {
+  const [number, unit] = text.trim().split(/\s+/);
+  const scale = { ns: 1e-6, µs: 1e-3, us: 1e-3, ms: 1, s: 1e3, 'elem/s': 1, 'Kelem/s': 1e3, 'Melem/s': 1e6, 'Gelem/s': 1e9 };
+  return Number(number) * (scale[unit] ?? NaN);
+}
+
+/**
+ * Reads criterion's console output: for each benchmark, the middle (estimate) of its `time`
+ * and `thrpt` intervals. A long name stands on a line of its own, the figures on the next.
+ */
+function parseCriterion(text) {
+  const out = {};
+  let name = null;
+  for (const line of text.split('\n')) {
+    const head = line.match(/^(\S+\/\S+)/);
+    if (head && !line.startsWith('Benchmarking')) name = head[1];
+    const fig = line.match(/(time|thrpt):\s+\[([^\]]+)\]/);
+    // The "change:" block repeats time and thrpt as percentages against the last run.
+    if (name && fig && !fig[2].includes('%')) {
+      const parts = fig[2].trim().split(/\s+/);
+      (out[name] ??= {})[fig[1]] = criterionValue(`${parts[2]} ${parts[3]}`);
+    }
+  }
+  return out;
+}
+
 /** PASS or MISS, or a dash where the figure could not be measured. */
 function verdict(ok) {
   return ok === undefined ? '-' : ok ? 'PASS' : 'MISS';
@@ -108,12 +136,29 @@ function printTable(rows) {
   for (const r of rows) console.log(line(r));
 }
 
+/** The native rows of the table from criterion's figures, if it ran. */
+function nativeRows(native) {
+  if (!native) return [['native (criterion)', 'n/a (not run: scripts/bench.sh runs it)', '', '']];
+  const steps = Object.entries(native).filter(([n, f]) => n.startsWith('newmark/steps') && f.thrpt);
+  const rows = [];
+  if (steps.length > 0) {
+    const slowest = Math.min(...steps.map(([, f]) => f.thrpt));
+    const each = steps.map(([n, f]) => `${n.split('/').pop()}: ${fmt.rate(f.thrpt)}`).join(', ');
+    rows.push(['native integrator, one core (criterion)', `${fmt.rate(slowest)} slowest (ω ${each})`, '≥ 80 M steps/s', verdict(slowest >= 80e6)]);
+  }
+  const sweep = native['sweep/SWEEP-120'];
+  if (sweep?.time) rows.push(['native SWEEP-120, one core (criterion)', fmt.ms(sweep.time), '', '']);
+  return rows.length ? rows : [['native (criterion)', 'n/a (no figures found in its output)', '', '']];
+}
+
 async function main() {
   const runs = Number(option('runs', 15));
   const loads = Number(option('loads', 5));
   const inputs = Number(option('inputs', 60));
   const jsonOut = option('json', null);
   const settings = option('settings', null);
+  const nativeLog = option('native', null);
+  const native = nativeLog && existsSync(nativeLog) ? parseCriterion(readFileSync(nativeLog, 'utf8')) : null;
 
   // Two cores shared with whatever else runs: the load average says how far to trust the figures.
   const loadBefore = loadavg()[0];
@@ -165,6 +210,7 @@ async function main() {
       : []),
     ['longest main-thread task during sweeps', p.longtask ? `${fmt.ms(p.longtask.longest)} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each restarting the sweep)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
+    ...nativeRows(native),
     ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
   ];
   const where = PAGE_ROOT === ROOT ? 'index.html at the repository root' : 'dist/index.html';

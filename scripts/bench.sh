@@ -29,9 +29,13 @@ export PATH="$PWD/node_modules/.bin:$PATH"
 say "building the release page: scripts/build.sh (wasm-pack --release, npm's wasm-opt, dist/)"
 bash scripts/build.sh dist >&2
 
+native_log="$(mktemp)"
+trap 'rm -f "$native_log"' EXIT
 if [ "$native" = 1 ]; then
   say "native: cargo bench --bench engine"
-  cargo bench -p vibromotor --bench engine
+  # Shown as it runs, and kept for the native rows of the table.
+  cargo bench -p vibromotor --bench engine 2>&1 | tee "$native_log"
+  set -- --native "$native_log" "$@"
 fi
 
 say "browser: bench/run.mjs"
