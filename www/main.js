@@ -360,7 +360,7 @@ async function main() {
 
   $('anim-play').addEventListener('click', () => {
     schematic.play();
-    $('anim-play').textContent = schematic.playing ? '⏸ Pause' : '▶ Play';
+    $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
     $('anim-play').setAttribute('aria-pressed', String(schematic.playing));
   });
   $('anim-step').addEventListener('click', () => {

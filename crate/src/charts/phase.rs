@@ -1,5 +1,6 @@
-//! The phase portrait of mass 1: du1/dt against u1. The whole run is drawn thin and pale, the
-//! last simulated period bold, so the orbit the motion settles on stands out from the transient.
+//! The phase portrait of mass 1: du1/dt against u1. The run from the initial conditions is
+//! drawn thin and pale, the steady orbit bold, so the orbit the motion settles on stands out
+//! from the transient. Where the engine gives no steady orbit, the run's last period stands in.
 
 use plotters::prelude::*;
 use wasm_bindgen::JsValue;
@@ -10,18 +11,33 @@ use super::{backend, finite_runs, js_err, padded_range, tick_in, Theme, OVERLAY,
 /// One model's trajectory in the phase plane.
 #[derive(Debug, Clone, Copy)]
 pub struct Orbit<'a> {
-    /// Sample times.
+    /// Sample times of the run.
     pub t: &'a [f64],
     /// u1 at the samples.
     pub u1: &'a [f64],
     /// du1/dt at the samples.
     pub v1: &'a [f64],
+    /// One steady period (u1, du1/dt), when known.
+    pub steady: Option<(&'a [f64], &'a [f64])>,
     /// Legend name of the model.
     pub name: &'a str,
 }
 
+impl<'a> Orbit<'a> {
+    /// The bold part: the steady period, or else the run's last period of length `period`.
+    fn bold(&self, period: f64) -> (&'a [f64], &'a [f64]) {
+        if let Some(s) = self.steady {
+            return s;
+        }
+        let n = self.t.len().min(self.u1.len()).min(self.v1.len());
+        let t_end = self.t.get(n.wrapping_sub(1)).copied().unwrap_or(0.0);
+        let last = self.t[..n].partition_point(|&t| t < t_end - period);
+        (&self.u1[last..n], &self.v1[last..n])
+    }
+}
+
 /// Draws the phase portrait of `primary` (and `overlay`, when given) on `canvas`; `period` is
-/// the excitation period 2π/ω, whose last occurrence in the run is drawn bold.
+/// the excitation period 2π/ω, used when an orbit has no steady period to show.
 pub fn draw(
     canvas: HtmlCanvasElement,
     primary: Orbit,
@@ -34,15 +50,25 @@ pub fn draw(
     let orbits: Vec<(Orbit, RGBColor)> = std::iter::once((primary, PRIMARY))
         .chain(overlay.map(|o| (o, OVERLAY)))
         .collect();
-    let (x0, x1) = padded_range(orbits.iter().flat_map(|(o, _)| o.u1.iter().copied()));
-    let (y0, y1) = padded_range(orbits.iter().flat_map(|(o, _)| o.v1.iter().copied()));
+    let xs = orbits.iter().flat_map(|(o, _)| {
+        let (u, _) = o.bold(period);
+        o.u1.iter().chain(u).copied()
+    });
+    let (x0, x1) = padded_range(xs);
+    let ys = orbits.iter().flat_map(|(o, _)| {
+        let (_, v) = o.bold(period);
+        o.v1.iter().chain(v).copied()
+    });
+    let (y0, y1) = padded_range(ys);
+    let caption = if primary.steady.is_some() {
+        "Phase portrait of mass 1 (bold: the steady orbit; pale: the run)"
+    } else {
+        "Phase portrait of mass 1 (bold: the last period)"
+    };
 
     let mut cc = ChartBuilder::on(&root)
         .margin(theme.px(6.0))
-        .caption(
-            "Phase portrait of mass 1 (bold: the last period)",
-            theme.font(17.0),
-        )
+        .caption(caption, theme.font(16.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
         .build_cartesian_2d(x0..x1, y0..y1)
@@ -60,26 +86,23 @@ pub fn draw(
         .draw()
         .map_err(js_err)?;
 
+    // The pale runs first, then the bold orbits, so no transient covers an orbit.
+    for (orbit, colour) in &orbits {
+        for run in finite_runs(orbit.u1, orbit.v1) {
+            cc.draw_series(LineSeries::new(
+                run,
+                colour.mix(0.3).stroke_width(theme.px(1.0)),
+            ))
+            .map_err(js_err)?;
+        }
+    }
     for (k, (orbit, colour)) in orbits.iter().enumerate() {
         let colour = *colour;
         // The overlay goes on top, thinner, so that where the models agree both stay visible.
         let bold = theme.px(if k == 0 { 3.5 } else { 1.8 });
-        let n = orbit.t.len().min(orbit.u1.len()).min(orbit.v1.len());
-        if n == 0 {
-            continue;
-        }
-        let t_end = orbit.t[n - 1];
-        // The last period starts at the first sample at or after t_end − T.
-        let last = orbit.t[..n].partition_point(|&t| t < t_end - period);
-        for run in finite_runs(&orbit.u1[..=last.min(n - 1)], &orbit.v1[..=last.min(n - 1)]) {
-            cc.draw_series(LineSeries::new(
-                run,
-                colour.mix(0.35).stroke_width(theme.px(1.0)),
-            ))
-            .map_err(js_err)?;
-        }
+        let (u, v) = orbit.bold(period);
         let mut first = true;
-        for run in finite_runs(&orbit.u1[last..n], &orbit.v1[last..n]) {
+        for run in finite_runs(u, v) {
             let s = cc
                 .draw_series(LineSeries::new(run, colour.stroke_width(bold)))
                 .map_err(js_err)?;

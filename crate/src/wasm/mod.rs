@@ -41,7 +41,7 @@ use web_sys::HtmlCanvasElement;
 use crate::charts::curve::{self, Curve, Kind};
 use crate::charts::history::{self as time_chart, Series, TimeChart};
 use crate::charts::phase::{self, Orbit};
-use crate::{characteristics, history, Characteristics, History, Model};
+use crate::{characteristics_from, history, Characteristics, History, Initial, Model, WarmStart};
 use crate::{Error, Params, Settings};
 
 thread_local! {
@@ -114,6 +114,37 @@ type Panel<'a> = (
     Option<&'a [f64]>,
 );
 
+/// Samples of the steady orbit drawn in the phase portrait.
+const ORBIT_SAMPLES: usize = 400;
+
+/// One steady period, integrated by the engine from the period-boundary state `warm` that
+/// `characteristics_from` reached (the load's phase is zero there, as at t = 0). u2 is reset to
+/// zero: it drifts, and the phase portrait does not use it.
+fn steady_orbit(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    warm: WarmStart,
+) -> Result<History, Error> {
+    let [u1, _, v1, v2] = warm;
+    let p = Params {
+        initial: Initial {
+            u1,
+            u2: 0.0,
+            v1,
+            v2,
+        },
+        ..*params
+    };
+    history(
+        &p,
+        omega,
+        settings,
+        2.0 * std::f64::consts::PI / omega,
+        ORBIT_SAMPLES,
+    )
+}
+
 /// Packs a history as six consecutive blocks of n: t, u1, u2, v1, v2, engaged (1/0).
 fn pack_history(h: &History) -> Vec<f64> {
     let mut out = Vec::with_capacity(6 * h.len());
@@ -136,6 +167,8 @@ pub struct Simulator {
     overlay_history: Option<History>,
     characteristics: Option<Characteristics>,
     overlay_characteristics: Option<Characteristics>,
+    orbit: Option<History>,
+    overlay_orbit: Option<History>,
 }
 
 impl Default for Simulator {
@@ -163,6 +196,8 @@ impl Simulator {
         self.overlay_history = None;
         self.characteristics = None;
         self.overlay_characteristics = None;
+        self.orbit = None;
+        self.overlay_orbit = None;
     }
 }
 
@@ -181,6 +216,8 @@ impl Simulator {
             overlay_history: None,
             characteristics: None,
             overlay_characteristics: None,
+            orbit: None,
+            overlay_orbit: None,
         }
     }
 
@@ -293,15 +330,22 @@ impl Simulator {
     /// The steady-state characteristics at the current ω (every field of the engine's
     /// `Characteristics`), computed now and kept for the curve markers.
     pub fn characteristics(&mut self) -> Result<JsValue, JsValue> {
-        let c = characteristics(&self.params, self.omega, &self.settings).map_err(js_error)?;
+        let (c, warm) = characteristics_from(&self.params, self.omega, &self.settings, None)
+            .map_err(js_error)?;
         let o = if self.overlay {
             let s = self.overlay_settings();
-            Some(characteristics(&self.params, self.omega, &s).map_err(js_error)?)
+            Some(characteristics_from(&self.params, self.omega, &s, None).map_err(js_error)?)
         } else {
             None
         };
+        // The steady orbit is only decoration for the phase portrait: should it fail (a step
+        // budget), the portrait falls back to the run's last period.
+        self.orbit = steady_orbit(&self.params, self.omega, &self.settings, warm).ok();
+        self.overlay_orbit = o.and_then(|(_, w)| {
+            steady_orbit(&self.params, self.omega, &self.overlay_settings(), w).ok()
+        });
         self.characteristics = Some(c);
-        self.overlay_characteristics = o;
+        self.overlay_characteristics = o.map(|(c, _)| c);
         characteristics_object(&c)
     }
 
@@ -401,27 +445,33 @@ impl Simulator {
         Ok(())
     }
 
-    /// Draws the phase portrait of mass 1 (du1/dt against u1) of the latest history, its last
-    /// period bold.
+    /// Draws the phase portrait of mass 1 (du1/dt against u1): the latest history pale and the
+    /// steady orbit found by the last `characteristics()` call bold (the history's last period
+    /// when there is none).
     pub fn draw_phase(&self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
         let h = self
             .history
             .as_ref()
             .ok_or_else(|| js_message("no history yet: call run_history first"))?;
-        fn orbit(h: &History, m: Model) -> Orbit<'_> {
+        fn orbit<'a>(h: &'a History, steady: Option<&'a History>, m: Model) -> Orbit<'a> {
             Orbit {
                 t: &h.t,
                 u1: &h.u1,
                 v1: &h.v1,
+                steady: steady.map(|s| (&s.u1[..], &s.v1[..])),
                 name: model_name(m),
             }
         }
-        let overlay = self
-            .overlay_history
-            .as_ref()
-            .map(|o| orbit(o, self.overlay_settings().model));
+        let primary = orbit(h, self.orbit.as_ref(), self.settings.model);
+        let overlay = self.overlay_history.as_ref().map(|o| {
+            orbit(
+                o,
+                self.overlay_orbit.as_ref(),
+                self.overlay_settings().model,
+            )
+        });
         let period = 2.0 * std::f64::consts::PI / self.omega;
-        phase::draw(canvas, orbit(h, self.settings.model), overlay, period)
+        phase::draw(canvas, primary, overlay, period)
     }
 
     /// Draws one characteristic against ω: `kind` is "eta", "mean_v2", "a_n" or "a_v";
