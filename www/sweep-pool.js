@@ -38,9 +38,9 @@ const DEPTH = 2;
 
 /**
  * Chunks per worker a job is cut into, at the least: enough for the load to balance and for
- * progress to move, few enough that the workers rarely go back to their event loop, which on
- * a busy machine costs up to a millisecond each time (SWEEP-120 on 2 workers at load 4.6: 14 ms
- * with 3 chunks per worker against 17–19 ms with 8).
+ * progress to move, few enough that the workers rarely go back to their event loop (a
+ * millisecond each time on a busy machine). For SWEEP-120 MAX_CHUNK_POINTS decides instead
+ * (15 chunks of 8); 6, 15 and 30 chunks measured alike within the noise of a loaded machine.
  */
 const CHUNKS_PER_WORKER = 4;
 
