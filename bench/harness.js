@@ -53,19 +53,61 @@ function worstError(result, reference) {
   return worst;
 }
 
-/** Times `runs` sweeps through `pool` after the warm-up; returns the times and the last result. */
-async function timePool(pool, omegas, runs) {
-  let result;
-  for (let i = 0; i < WARMUP; i++) {
-    result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
-  }
+/** One sweep through `pool`, timed from the request to the result. */
+async function timedSweep(pool, omegas) {
+  const t0 = performance.now();
+  const result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
+  return { ms: performance.now() - t0, result };
+}
+
+/** One baseline sweep on this thread, timed. */
+function timedBaseline(omegas) {
+  const t0 = performance.now();
+  const result = baselineSweep(PAPER, omegas);
+  return { ms: performance.now() - t0, result };
+}
+
+/**
+ * Times `runs` sweeps through `pool` and `baselineRuns` baseline sweeps, after the warm-up,
+ * interleaved (a few engine runs, one baseline run, and again), so that both are sampled over
+ * the same stretch of time: on a shared machine whose load drifts, timing one after the other
+ * would let the drift decide the ratio.
+ */
+async function timeBoth(pool, omegas, runs, baselineRuns) {
+  for (let i = 0; i < WARMUP; i++) await timedSweep(pool, omegas);
+  let base = timedBaseline(omegas).result; // warm-up
   const times = [];
   const busy = [];
+  const baseTimes = [];
+  let result;
+  for (let b = 0; b < Math.max(runs, baselineRuns); b++) {
+    // Spread the baseline runs evenly among the engine runs.
+    if (b < runs) {
+      const t = await timedSweep(pool, omegas);
+      times.push(t.ms);
+      busy.push(t.result.busyMs);
+      result = t.result;
+    }
+    if (Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > baseTimes.length) {
+      const t = timedBaseline(omegas);
+      baseTimes.push(t.ms);
+      base = t.result;
+    }
+  }
+  return { times, busy, result, baseTimes, base };
+}
+
+/** Times `runs` sweeps through `pool` after the warm-up. */
+async function timePool(pool, omegas, runs) {
+  for (let i = 0; i < WARMUP; i++) await timedSweep(pool, omegas);
+  const times = [];
+  const busy = [];
+  let result;
   for (let i = 0; i < runs; i++) {
-    const t0 = performance.now();
-    result = await pool.run({ params: PAPER, settings: SETTINGS, omegas }).promise;
-    times.push(performance.now() - t0);
-    busy.push(result.busyMs);
+    const t = await timedSweep(pool, omegas);
+    times.push(t.ms);
+    busy.push(t.result.busyMs);
+    result = t.result;
   }
   return { times, busy, result };
 }
@@ -78,13 +120,13 @@ async function main() {
   await pool.ready;
   out.workers = pool.size;
 
-  let t0 = performance.now();
+  const t0 = performance.now();
   const reference = await pool.run({ params: PAPER, settings: REFERENCE_SETTINGS, omegas }).promise;
   out.referenceMs = performance.now() - t0;
   out.referenceSteps = reference.steps;
   out.referenceUnconverged = reference.converged.filter((c) => c !== 1).length;
 
-  const ours = await timePool(pool, omegas, RUNS);
+  const ours = await timeBoth(pool, omegas, RUNS, BASELINE_RUNS);
   out.oursMs = median(ours.times);
   out.oursMinMs = Math.min(...ours.times);
   out.oursMaxMs = Math.max(...ours.times);
@@ -102,16 +144,9 @@ async function main() {
   out.singleBusyMs = median(one.busy);
   single.terminate();
 
-  let base = baselineSweep(PAPER, omegas); // warm-up
-  const baseTimes = [];
-  for (let i = 0; i < BASELINE_RUNS; i++) {
-    t0 = performance.now();
-    base = baselineSweep(PAPER, omegas);
-    baseTimes.push(performance.now() - t0);
-  }
-  out.baselineMs = median(baseTimes);
-  out.baselineSteps = base.steps;
-  out.baselineError = worstError(base, reference);
+  out.baselineMs = median(ours.baseTimes);
+  out.baselineSteps = ours.base.steps;
+  out.baselineError = worstError(ours.base, reference);
 
   window.benchResult = out;
   document.body.dataset.done = '1';
