@@ -10,7 +10,7 @@
 use crate::error::Error;
 use crate::model::Params;
 use crate::newmark::Integrals;
-use crate::settings::{check_omega, Settings};
+use crate::settings::Settings;
 use nalgebra::{DMatrix, DVector};
 
 use crate::steady::{Jump, Periodic};
@@ -52,11 +52,7 @@ const MAX_EVENTS_PER_STEP: usize = 8;
 impl Clutch {
     /// Validates the input and builds the integrator for one ω.
     pub fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
-        params.validate()?;
-        check_omega(omega)?;
-        settings.validate()?;
-        let steps = settings.steps_per_period(params, omega)?;
-        let dt = 2.0 * std::f64::consts::PI / omega / steps as f64;
+        let (steps, dt) = settings.time_grid(params, omega)?;
         Ok(Self {
             params: *params,
             omega,

@@ -6,7 +6,7 @@ use crate::clutch::Clutch;
 use crate::error::Error;
 use crate::model::{check, Params};
 use crate::newmark::Integrals;
-use crate::settings::{check_omega, Model, Settings, SwitchRule};
+use crate::settings::{Model, Settings, SwitchRule};
 use crate::steady::Penalty;
 
 /// A time history sampled every `stride` steps from t = 0, as parallel arrays.
@@ -66,12 +66,8 @@ pub fn history(
     t_end: f64,
     max_samples: usize,
 ) -> Result<History, Error> {
-    params.validate()?;
-    check_omega(omega)?;
-    settings.validate()?;
+    let (_, dt) = settings.time_grid(params, omega)?;
     check("t_end", t_end, 0.0, true)?;
-    let steps_per_period = settings.steps_per_period(params, omega)?;
-    let dt = 2.0 * std::f64::consts::PI / omega / steps_per_period as f64;
     let steps = (t_end / dt).ceil();
     if steps.is_nan() || steps > settings.max_steps as f64 {
         return Err(Error::StepBudget {

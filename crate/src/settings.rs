@@ -158,6 +158,18 @@ impl Settings {
     }
 }
 
+impl Settings {
+    /// Validates the parameters, ω and these settings, and returns the time grid of one period
+    /// T = 2π/ω: the number of steps and the step dt = T / steps.
+    pub fn time_grid(&self, params: &Params, omega: f64) -> Result<(u64, f64), Error> {
+        params.validate()?;
+        check_omega(omega)?;
+        self.validate()?;
+        let steps = self.steps_per_period(params, omega)?;
+        Ok((steps, 2.0 * std::f64::consts::PI / omega / steps as f64))
+    }
+}
+
 /// Checks ω: finite and positive.
 pub(crate) fn check_omega(omega: f64) -> Result<(), Error> {
     check("omega", omega, 0.0, true)

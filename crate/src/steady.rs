@@ -25,7 +25,7 @@ use crate::characteristics::Characteristics;
 use crate::error::Error;
 use crate::model::Params;
 use crate::newmark::{Integrals, Segment, StepMatrix, Stepper};
-use crate::settings::{check_omega, Settings, SwitchRule};
+use crate::settings::{Settings, SwitchRule};
 
 /// One period integrator: the penalty model or the ideal clutch.
 pub(crate) trait Periodic {
@@ -195,11 +195,7 @@ pub(crate) struct Penalty {
 impl Penalty {
     /// Validates the input and builds the integrator for one ω.
     pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
-        params.validate()?;
-        check_omega(omega)?;
-        settings.validate()?;
-        let steps = settings.steps_per_period(params, omega)?;
-        let dt = 2.0 * std::f64::consts::PI / omega / steps as f64;
+        let (steps, dt) = settings.time_grid(params, omega)?;
         Ok(Self {
             stepper: Stepper::new(params, omega, dt),
             params: *params,
