@@ -133,6 +133,8 @@ export function buildControls(root, defaults, { onEdit, onReset, extras = {} }) 
       const r = rows.get(name);
       if (!r) return;
       r.slider.value = String(toPosition(r.c, v));
+      // Screen readers announce the value, not the slider's internal position.
+      r.slider.setAttribute('aria-valuetext', `${r.c.sym} = ${v}`);
       if (!keepField) r.field.value = fieldText(v);
     },
     /** Shows an inline message for a control (empty to clear). */

@@ -358,17 +358,25 @@ async function main() {
   new ResizeObserver(refit).observe(document.querySelector('main'));
   addPngButtons(allCanvases);
 
-  $('anim-play').addEventListener('click', () => {
-    schematic.play();
+  const showPlaying = () => {
     $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
     $('anim-play').setAttribute('aria-pressed', String(schematic.playing));
+  };
+  const animate = {
+    play: () => (schematic.play(), showPlaying()),
+    step: () => (schematic.step(), showPlaying()),
+    reset: () => schematic.reset(),
+  };
+  $('anim-play').addEventListener('click', animate.play);
+  $('anim-step').addEventListener('click', animate.step);
+  $('anim-reset').addEventListener('click', animate.reset);
+  $('schematic').addEventListener('keydown', (ev) => {
+    const action = { ' ': animate.play, ArrowRight: animate.step, Home: animate.reset }[ev.key];
+    if (action) {
+      ev.preventDefault();
+      action();
+    }
   });
-  $('anim-step').addEventListener('click', () => {
-    schematic.step();
-    $('anim-play').textContent = '▶ Play';
-    $('anim-play').setAttribute('aria-pressed', 'false');
-  });
-  $('anim-reset').addEventListener('click', () => schematic.reset());
   $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
 
   // Exports.

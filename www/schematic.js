@@ -241,7 +241,10 @@ export class Schematic {
     ctx.font = 'bold 15px sans-serif';
     ctx.fillStyle = s.engaged ? GREEN : GREY;
     const tag = s.engaged ? 'coupling engaged: mass 1 pushes mass 2' : 'coupling free (du₁/dt ≤ du₂/dt)';
-    ctx.fillText(tag, centre + 14, (y1 + y2) / 2 + 5);
+    // Top right, where neither mass nor the link ever goes.
+    ctx.textAlign = 'right';
+    ctx.fillText(tag, W - 12, 20);
+    ctx.textAlign = 'left';
 
     // Numbers of the shown instant.
     ctx.fillStyle = INK;
