@@ -57,9 +57,11 @@ async function openCold(browser, url) {
 
 /**
  * Sends `inputs` programmatic input events to the μ slider, one every `gap` ms (a drag), and
- * measures each one's redraw: from the event to the end of the page's work for it (the input
- * handler, then the animation frame's callbacks up to one registered after them). The page's
- * own performance measures of the history redraw are preferred where it makes them.
+ * measures each one's redraw: from the event to the end of the page's work for it on the main
+ * thread: the input handler, then the next animation frame's callbacks and its style, layout
+ * and paint (up to a message posted from a frame callback registered after the page's). The
+ * wait for the frame itself (vsync) is left out. The page's own performance measures of the
+ * history redraw are preferred where it makes them.
  */
 async function dragSlider(page, inputs, gap) {
   return page.evaluate(
@@ -78,6 +80,7 @@ async function dragSlider(page, inputs, gap) {
       const latencies = [];
       const syncs = [];
       const frames = [];
+      const paints = [];
       for (let i = 0; i < inputs; i++) {
         // A back-and-forth drag of ±20 % of the range around the starting value.
         const phase = Math.sin((2 * Math.PI * i) / 30);
@@ -85,15 +88,21 @@ async function dragSlider(page, inputs, gap) {
         const t0 = performance.now();
         el.dispatchEvent(new Event('input', { bubbles: true }));
         const sync = performance.now() - t0;
-        const framework = await new Promise((resolve) =>
+        const [framework, rendered] = await new Promise((resolve) =>
           requestAnimationFrame((frameStart) => {
-            // Registered after the input, so it runs after the page's callbacks for this frame.
-            resolve(Math.max(0, performance.now() - Math.max(frameStart, t0 + sync)));
+            // Registered after the input, so it runs after the page's callbacks for this frame;
+            // a message posted from here runs once the frame's style, layout and paint are done.
+            const from = Math.max(frameStart, t0 + sync);
+            const callbacks = performance.now() - from;
+            const channel = new MessageChannel();
+            channel.port1.onmessage = () => resolve([Math.max(0, callbacks), Math.max(0, performance.now() - from)]);
+            channel.port2.postMessage(null);
           }),
         );
-        latencies.push(sync + framework);
+        latencies.push(sync + rendered);
         syncs.push(sync);
         frames.push(framework);
+        paints.push(rendered - framework);
         await new Promise((r) => setTimeout(r, gap));
       }
       el.value = String(start);
@@ -102,7 +111,7 @@ async function dragSlider(page, inputs, gap) {
       const measures = performance
         .getEntriesByType('measure')
         .filter((m) => !measuresBefore.has(m) && /history|redraw/i.test(m.name));
-      return { control, latencies, syncs, frames, measures: measures.map((m) => ({ name: m.name, duration: m.duration })), sweepStart, sweepEnd };
+      return { control, latencies, syncs, frames, paints, measures: measures.map((m) => ({ name: m.name, duration: m.duration })), sweepStart, sweepEnd };
     },
     { inputs, gap },
   );
@@ -142,9 +151,10 @@ export async function measurePage(browser, url, { loads = 5, inputs = 60, gap = 
       p90: quantile(values, 0.9),
       count: values.length,
       control: drag.control,
-      method: name ? `page measure "${name}"` : 'input handler + frame callbacks',
+      method: name ? `page measure "${name}"` : 'input handler, frame callbacks, style/layout/paint',
       handler: quantile(drag.syncs, 0.5),
       frame: quantile(drag.frames, 0.5),
+      paint: quantile(drag.paints, 0.5),
     };
     const longtasks = await page.evaluate(() => window.__bench.longtasks);
     if (longtasks === null) {

@@ -206,7 +206,7 @@ async function main() {
     ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],
     ['slider input → history redraw (median)', p.redraw ? `${fmt.ms(p.redraw.median)} (p90 ${fmt.ms(p.redraw.p90)}, ${p.redraw.count} inputs on ${p.redraw.control}; ${p.redraw.method})` : `n/a (${p.redrawNote})`, '≤ 8 ms', verdict(p.redraw ? p.redraw.median <= 8 : undefined)],
     ...(p.redraw && p.redraw.handler !== undefined
-      ? [['  of which input handler / frame (medians)', `${fmt.ms(p.redraw.handler)} / ${fmt.ms(p.redraw.frame)}`, '', '']]
+      ? [['  of which handler / frame callbacks / paint', `${fmt.ms(p.redraw.handler)} / ${fmt.ms(p.redraw.frame)} / ${fmt.ms(p.redraw.paint)} (medians each)`, '', '']]
       : []),
     ['longest main-thread task during sweeps', p.longtask ? `${fmt.ms(p.longtask.longest)} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each restarting the sweep)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
