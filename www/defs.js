@@ -56,8 +56,12 @@ export const FLAGS = {
   rule: 'located', // 'located' | 'stepstart'
 };
 
-/** Integration steps one main-thread request may take: about a quarter of a second. */
-export const MAIN_THREAD_STEPS = 20_000_000;
+/**
+ * Integration steps one main-thread request may take: at about 10 ns a step in WebAssembly,
+ * some 50 ms, so that no edit freezes the page; larger requests are refused with the engine's
+ * message (which says what to change).
+ */
+export const MAIN_THREAD_STEPS = 5_000_000;
 
 /** Points of the coarse curves shown while the refined ones compute. */
 export const COARSE_POINTS = 24;

@@ -74,7 +74,11 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   if (notSteady.length || sweepMisses) {
     const parts = [];
     if (notSteady.length) {
-      parts.push(`At ω = ${fmt(state.omega)} the motion did not settle into a steady period within ${state['max-periods']} periods, so the values shown are those of the last period computed.`);
+      const computed = Math.max(...notSteady.map((x) => x.periods));
+      parts.push(
+        `At ω = ${fmt(state.omega)} the motion did not settle into a steady period in the ${computed} periods computed ` +
+          `(at most ${state['max-periods']} are allowed), so the values shown are those of the last period computed.`,
+      );
     }
     if (sweepMisses) parts.push(`${sweepMisses} point(s) of the curves did not reach the steady state either.`);
     items.push([parts.join(' '), button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods)]);
