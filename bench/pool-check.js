@@ -83,6 +83,29 @@ async function main() {
   const empty = await pool.run({ omegas: new Float64Array(0) }).promise;
   check(empty.eta.length === 0 && empty.steps === 0, 'an empty ω list resolves at once');
 
+  // A trap in a worker's engine (a Rust panic) cannot be provoked with valid input, so the
+  // worker's report of one is fed to the pool by hand: the job fails with the message, the
+  // worker is replaced, and another job's chunks that worker held are computed elsewhere.
+  // The victim has one chunk, so the same worker also holds the bystander's first chunk.
+  const victim = pool.run({ omegas: Float64Array.of(1) });
+  const bystander = pool.run({ params: { mu: 3 }, omegas });
+  const [id, entry] = [...pool.inflight].find(([, e]) => e.indices.length === 1 && e.job.omegas.length === 1);
+  const shared = [...pool.inflight.values()].some((e) => e.slot === entry.slot && e.job !== entry.job);
+  const oldWorker = entry.slot.worker;
+  pool.receive(entry.slot, { type: 'error', id, message: 'RuntimeError: unreachable', broken: true });
+  const trapped = await rejection(victim.promise);
+  check(trapped?.message === 'RuntimeError: unreachable', `a trapped chunk fails its job: "${trapped?.message}"`);
+  check(!pool.slots.some((s) => s.worker === oldWorker), 'the trapped worker is replaced');
+  const survived = await bystander.promise;
+  const direct3 = sweep_packed({ mu: 3 }, {}, omegas);
+  check(
+    shared && survived.eta.every((v, i) => v === direct3[4 * omegas.length + i]),
+    `a job with a chunk on the trapped worker (${shared ? 'it had one' : 'it had none: check not exercised'}) still gets every point right`,
+  );
+  await Promise.all(pool.slots.map((s) => s.loaded));
+  const afterTrap = await pool.run({ omegas }).promise;
+  check(afterTrap.eta.every(Number.isFinite) && pool.slots.every((s) => s.ready), `the pool works on with ${pool.slots.length} workers after the replacement`);
+
   pool.terminate();
 }
 

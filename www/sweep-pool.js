@@ -117,6 +117,8 @@ class Job {
     const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
     this.chunks = this.settings.warm_start ? contiguous(this.omegas, count) : interleave(n, count);
     this.next = 0;
+    // Chunks handed back by a worker that had to be replaced, handed out again first.
+    this.retry = [];
     this.done = 0;
     this.steps = 0;
     this.busyMs = 0;
@@ -131,7 +133,12 @@ class Job {
 
   /** Whether chunks are left to hand out. */
   get pending() {
-    return !this.settled && this.next < this.chunks.length;
+    return !this.settled && (this.retry.length > 0 || this.next < this.chunks.length);
+  }
+
+  /** The next chunk's indices to hand out. */
+  take() {
+    return this.retry.length > 0 ? this.retry.shift() : this.chunks[this.next++];
   }
 
   /** Copies one chunk's packed blocks to their places in the result arrays. */
@@ -172,35 +179,57 @@ export class SweepPool {
     this.slots = [];
     const readies = [];
     for (let i = 0; i < this.size; i++) {
-      const worker = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' });
-      const slot = { worker, ready: false, busy: 0 };
+      const slot = this.spawn();
       this.slots.push(slot);
-      readies.push(
-        new Promise((resolve, reject) => {
-          worker.onmessage = (event) => {
-            const msg = event.data;
-            if (msg.type === 'ready') {
-              slot.ready = true;
-              resolve();
-              this.pump();
-            } else if (msg.type === 'fatal') {
-              reject(new Error(`sweep worker failed to load the engine: ${msg.message}`));
-            } else {
-              this.receive(slot, msg);
-            }
-          };
-          // A module that fails to load or parse reports here, not through a message.
-          worker.onerror = (event) => {
-            event.preventDefault();
-            reject(new Error(`sweep worker failed: ${event.message || 'could not load sweep-worker.js'}`));
-          };
-        }),
-      );
+      readies.push(slot.loaded);
     }
     /** Resolves once every worker has loaded the engine; rejects if one cannot. */
     this.ready = Promise.all(readies).then(() => undefined);
     // The rejection is the caller's to handle through `ready`; keep it from being reported twice.
     this.ready.catch(() => {});
+  }
+
+  /** Starts one worker; its `loaded` promise settles when the engine is loaded or fails to. */
+  spawn() {
+    const worker = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' });
+    const slot = { worker, ready: false, busy: 0 };
+    slot.loaded = new Promise((resolve, reject) => {
+      worker.onmessage = (event) => {
+        const msg = event.data;
+        if (msg.type === 'ready') {
+          slot.ready = true;
+          resolve();
+          this.pump();
+        } else if (msg.type === 'fatal') {
+          reject(new Error(`sweep worker failed to load the engine: ${msg.message}`));
+        } else {
+          this.receive(slot, msg);
+        }
+      };
+      // A module that fails to load or parse reports here, not through a message.
+      worker.onerror = (event) => {
+        event.preventDefault();
+        reject(new Error(`sweep worker failed: ${event.message || 'could not load sweep-worker.js'}`));
+      };
+    });
+    slot.loaded.catch(() => {});
+    return slot;
+  }
+
+  /**
+   * Replaces a worker whose engine trapped (a Rust panic): after a trap the instance's memory
+   * may be inconsistent, so it must not compute again. The chunks it still held go back to
+   * their jobs, to be handed out first.
+   */
+  replace(slot) {
+    slot.worker.terminate();
+    for (const [id, entry] of this.inflight) {
+      if (entry.slot !== slot) continue;
+      this.inflight.delete(id);
+      if (!entry.job.settled) entry.job.retry.push(entry.indices);
+    }
+    const i = this.slots.indexOf(slot);
+    if (i >= 0) this.slots[i] = this.spawn();
   }
 
   /**
@@ -260,7 +289,7 @@ export class SweepPool {
       while (slot.ready && slot.busy < DEPTH) {
         const job = this.jobs.find((j) => j.pending);
         if (!job) return;
-        const indices = job.chunks[job.next++];
+        const indices = job.take();
         const omegas = new Float64Array(indices.length);
         indices.forEach((i, j) => (omegas[j] = job.omegas[i]));
         const id = this.nextId++;
@@ -288,6 +317,7 @@ export class SweepPool {
     this.inflight.delete(msg.id);
     slot.busy--;
     const { job, indices } = entry;
+    if (msg.type === 'error' && msg.broken) this.replace(slot);
     if (!job.settled) {
       if (msg.type === 'error') {
         job.finish(new Error(msg.message));

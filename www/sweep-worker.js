@@ -6,7 +6,8 @@
  *               { type: 'drop', ids: number[] }   (chunks of a cancelled job, not yet started)
  * Messages out: { type: 'ready' } once the engine is loaded, or { type: 'fatal', message }
  *               { type: 'done', id, data: Float64Array, ms }   (8·n blocks, then total steps)
- *               { type: 'error', id, message }   (the engine's readable message)
+ *               { type: 'error', id, message, broken }   (the engine's readable message;
+ *                 broken: the engine trapped, and this worker must be replaced)
  *               { type: 'dropped', ids }   (chunks removed by a 'drop'; they get no answer)
  *
  * Chunks are queued here and started from a macrotask, so that a 'drop' sent after a chunk
@@ -38,7 +39,14 @@ function compute(chunk) {
       data.buffer,
     ]);
   } catch (err) {
-    self.postMessage({ type: 'error', id: chunk.id, message: messageOf(err) });
+    // A trap (a Rust panic) may leave the instance's memory inconsistent: compute nothing more
+    // here, and let the pool replace this worker.
+    const broken = err instanceof WebAssembly.RuntimeError;
+    if (broken) {
+      loaded = false;
+      queue.length = 0;
+    }
+    self.postMessage({ type: 'error', id: chunk.id, message: messageOf(err), broken });
   }
 }
 
