@@ -1,0 +1,96 @@
+// Architectural invariants and toolchain pins, checked on the source (node --test; no build).
+// ARCHITECTURE.md states the invariants; TOOLCHAIN.md explains the pins.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, readdirSync, statSync } from 'node:fs';
+import { join, relative, resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+const read = (p) => readFileSync(join(ROOT, p), 'utf8');
+
+/** Every .rs file under a directory of the repository. */
+function rustFiles(dir) {
+  const out = [];
+  for (const name of readdirSync(join(ROOT, dir))) {
+    const p = join(dir, name);
+    if (statSync(join(ROOT, p)).isDirectory()) out.push(...rustFiles(p));
+    else if (name.endsWith('.rs')) out.push(p);
+  }
+  return out;
+}
+
+/** Source without comments, so documentation may name what the code must not use. */
+const code = (text) => text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
+
+const WEB = ['crate/src/wasm/', 'crate/src/charts/'];
+
+test('the physics modules never import wasm-bindgen, js-sys, web-sys or plotters', () => {
+  const physics = rustFiles('crate/src').filter((p) => !WEB.some((w) => p.startsWith(w)) && !p.startsWith('crate/src/bin/'));
+  assert.ok(physics.length >= 8, `found only ${physics.length} physics modules`);
+  for (const p of physics) {
+    const src = code(read(p));
+    for (const web of ['wasm_bindgen', 'js_sys', 'web_sys', 'plotters', 'serde_wasm_bindgen', 'console_error_panic_hook']) {
+      assert.ok(!new RegExp(`\\b${web}\\b`).test(src), `${p} uses ${web}`);
+    }
+  }
+});
+
+test('the web modules are compiled only for wasm32', () => {
+  const lib = code(read('crate/src/lib.rs'));
+  for (const m of ['wasm', 'charts']) {
+    assert.match(lib, new RegExp(`#\\[cfg\\(target_arch = "wasm32"\\)\\]\\s*pub mod ${m};`), `lib.rs: mod ${m} without the wasm32 gate`);
+  }
+});
+
+test('JavaScript owns the render loop: no Rust code schedules frames or timers', () => {
+  for (const p of rustFiles('crate/src')) {
+    const src = code(read(p));
+    for (const api of ['request_animation_frame', 'set_interval', 'set_timeout', 'Closure::']) {
+      assert.ok(!src.includes(api), `${p} uses ${api}`);
+    }
+  }
+  assert.match(read('www/main.js'), /requestAnimationFrame\(/);
+});
+
+test('wasm-bindgen is pinned with "=" to the version in Cargo.lock', () => {
+  const pin = read('crate/Cargo.toml').match(/^wasm-bindgen\s*=\s*"=([0-9.]+)"/m);
+  assert.ok(pin, 'crate/Cargo.toml must pin wasm-bindgen = "=X"');
+  const locked = read('Cargo.lock').match(/name = "wasm-bindgen"\nversion = "([0-9.]+)"/);
+  assert.ok(locked, 'Cargo.lock has no wasm-bindgen');
+  assert.equal(locked[1], pin[1]);
+});
+
+test('npm dependencies download no browser and bring npm\'s wasm-opt', () => {
+  const pkg = JSON.parse(read('package.json'));
+  const deps = { ...pkg.dependencies, ...pkg.devDependencies };
+  for (const bad of ['playwright', 'puppeteer', 'chromium', 'chromedriver']) assert.ok(!(bad in deps), `${bad} downloads a browser`);
+  assert.match(deps.binaryen ?? '', /^\^?~?132\./, 'binaryen 132.x provides node_modules/.bin/wasm-opt');
+  const lock = JSON.parse(read('package-lock.json'));
+  for (const [path, entry] of Object.entries(lock.packages ?? {})) {
+    if (entry.resolved) assert.match(entry.resolved, /^https:\/\/registry\.npmjs\.org\//, `${path} resolves outside the npm registry`);
+    assert.ok(!entry.hasInstallScript || path.endsWith('node_modules/binaryen'), `${path} runs an install script`);
+  }
+  for (const script of ['start', 'test', 'build']) assert.ok(pkg.scripts?.[script], `npm run ${script} is missing`);
+});
+
+test('the release build uses wasm-opt from node_modules, never a system one', () => {
+  const lib = read('scripts/lib.sh');
+  assert.match(lib, /export PATH="\$ROOT\/node_modules\/\.bin:/);
+  assert.match(read('scripts/build.sh'), /check_wasm_opt/);
+  assert.match(read('crate/Cargo.toml'), /\[package\.metadata\.wasm-pack\.profile\.release\]\s*\n(#.*\n)*wasm-opt = \[/);
+});
+
+test('native-only integration tests are gated off wasm32 (wasm-pack test compiles them all)', () => {
+  const cargo = read('crate/Cargo.toml');
+  const nativeOnly = [...cargo.matchAll(/\[target\.'cfg\(not\(target_arch = "wasm32"\)\)'\.(?:dev-)?dependencies\]\n([\s\S]*?)(?=\n\[|$)/g)]
+    .flatMap((m) => [...m[1].matchAll(/^([a-z0-9_-]+)\s*=/gm)].map((d) => d[1].replace(/-/g, '_')));
+  assert.ok(nativeOnly.length > 0);
+  for (const p of rustFiles('crate/tests')) {
+    const src = read(p);
+    const uses = nativeOnly.filter((d) => new RegExp(`\\b${d}\\b`).test(code(src)));
+    const gated = /^\s*#!\[cfg\(not\(target_arch = "wasm32"\)\)\]/m.test(src);
+    const isModule = relative('crate/tests', p).includes('/');
+    if (uses.length && !isModule) assert.ok(gated, `${p} uses ${uses.join(', ')} (native-only) without #![cfg(not(target_arch = "wasm32"))]`);
+  }
+});
