@@ -30,13 +30,17 @@ function columns(series, suffix) {
  */
 export function historyCsv(series, overlay, { header = [], overlayName = 'clutch' } = {}) {
   const cols = columns(series, '');
-  if (overlay && overlay.length === series.length) {
-    cols.push(...columns(overlay, `_${overlayName}`).filter(([name]) => !name.startsWith('t_')));
+  if (overlay && overlay.length > 0) {
+    // The models may use different time steps, hence different sample times: the overlay
+    // keeps its own t column when they differ, and the shorter columns end in empty cells.
+    const own = columns(overlay, `_${overlayName}`);
+    const sameTimes = overlay.length === series.length && own[0][1].every((t, i) => t === cols[0][1][i]);
+    cols.push(...(sameTimes ? own.slice(1) : own));
   }
-  const n = cols[0][1].length;
+  const n = Math.max(...cols.map(([, c]) => c.length));
   const lines = header.map((h) => `# ${h}`);
   lines.push(cols.map(([name]) => name).join(','));
-  for (let i = 0; i < n; i++) lines.push(cols.map(([, c]) => String(c[i])).join(','));
+  for (let i = 0; i < n; i++) lines.push(cols.map(([, c]) => (i < c.length ? String(c[i]) : '')).join(','));
   return lines.join('\n') + '\n';
 }
 

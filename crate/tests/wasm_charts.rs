@@ -137,3 +137,34 @@ fn history_series_is_one_packed_array() {
     assert_eq!(h[4 * n], 0.15);
     assert!(sim.overlay_series().is_empty());
 }
+
+#[wasm_bindgen_test]
+fn characteristics_object_has_every_field_and_the_overlay_runs_the_other_model() {
+    let mut sim = Simulator::new();
+    sim.set_overlay(true);
+    let c = sim.characteristics().unwrap();
+    for key in [
+        "omega",
+        "mean_v2",
+        "a_n",
+        "a_v",
+        "eta",
+        "energy_residual",
+        "periods",
+        "converged",
+        "dt",
+        "chatter_bound",
+        "engaged_fraction",
+        "dt_exceeds_chatter_bound",
+    ] {
+        let v = js_sys::Reflect::get(&c, &key.into()).unwrap();
+        assert!(!v.is_undefined(), "{key} is missing");
+    }
+    let o = sim.overlay_characteristics().unwrap();
+    // The ideal clutch has no chatter bound.
+    let bound = js_sys::Reflect::get(&o, &"chatter_bound".into()).unwrap();
+    assert_eq!(bound.as_f64(), Some(f64::INFINITY));
+    sim.run_history(100.0, 500).unwrap();
+    let o = sim.overlay_series();
+    assert!(!o.is_empty() && o.len() % 6 == 0);
+}
