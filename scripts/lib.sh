@@ -9,7 +9,9 @@ cd "$ROOT"
 # before /usr/bin: Debian's binaryen ships a wasm-opt that breaks the page (TOOLCHAIN.md).
 export PATH="$ROOT/node_modules/.bin:${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
-say() { printf '\033[1m%s:\033[0m %s\n' "$(basename "$0" .sh)" "$*" >&2; }
+# Bold only on a terminal, so CI logs stay plain text.
+if [ -t 2 ] && [ -z "${NO_COLOR:-}" ]; then B=$'\033[1m' N=$'\033[0m'; else B='' N=''; fi
+say() { printf '%s%s:%s %s\n' "$B" "$(basename "$0" .sh)" "$N" "$*" >&2; }
 die() { say "error: $*"; exit 1; }
 
 # The wasm-bindgen version the crate is locked to; the CLI must match it exactly.

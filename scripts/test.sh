@@ -45,7 +45,7 @@ run_e2e() {
 }
 
 for stage in "${STAGES[@]}"; do
-  printf '\n\033[1m==> %s\033[0m\n' "$stage" >&2
+  printf '\n%s==> %s%s\n' "$B" "$stage" "$N" >&2
   start=$SECONDS
   set +e
   (set -e; "run_$stage") 2>&1 | tee "$LOGS/$stage.log"
@@ -59,7 +59,7 @@ for stage in "${STAGES[@]}"; do
 done
 
 # The runners' own summary lines, then one total over all of them.
-printf '\n\033[1m==> summary\033[0m\n'
+printf '\n%s==> summary%s\n' "$B" "$N"
 printf '%s\n' "${SUMMARY[@]}"
 passed=0 failed=0 skipped=0
 for stage in cargo wasm-node wasm-chrome; do
