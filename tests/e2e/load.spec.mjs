@@ -1,7 +1,7 @@
 // The release page loads in a real browser: the wasm (after wasm-opt) instantiates, every chart
 // is drawn, the read-outs are filled and agree with the native engine, and nothing is logged
 // as an error. Screenshots of the main views go to test-results/screenshots/.
-import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, SHOTS, READOUTS } from './helpers.mjs';
+import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, SHOTS, READOUTS, ROOT } from './helpers.mjs';
 
 const CANVASES = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w', 'chart-phase', 'chart-eta', 'chart-mean-v2', 'chart-a-n', 'chart-a-v', 'schematic'];
 
@@ -62,4 +62,29 @@ test('the schematic animates when played (JS drives the render loop)', async ({ 
   await expect.poll(async () => (await canvasInfo(page, 'schematic')).digest, { message: 'the schematic moves' }).not.toBe(before.digest);
   await page.locator('#anim-play').click();
   await expect(page.locator('#anim-play')).toHaveAttribute('aria-pressed', 'false');
+});
+
+test('dist/ is self-contained: a copy in a sub-folder of another host works as it is', async ({ page }) => {
+  test.skip((process.env.E2E_DIR ?? 'dist') !== 'dist', 'only for the dist/ build');
+  const { cpSync, mkdtempSync, rmSync } = await import('node:fs');
+  const { tmpdir } = await import('node:os');
+  const { spawn } = await import('node:child_process');
+  const host = mkdtempSync(`${tmpdir()}/vibromotor-host-`);
+  cpSync(`${ROOT}/dist`, `${host}/some/sub/path`, { recursive: true });
+  const port = Number(process.env.E2E_PORT ?? 8765) + 1;
+  const server = spawn(process.execPath, [`${ROOT}/scripts/serve.mjs`, '--dir', host, '--port', String(port)], { stdio: ['ignore', 'pipe', 'inherit'] });
+  try {
+    await new Promise((ok, fail) => {
+      server.stdout.on('data', (d) => String(d).includes('Serving') && ok());
+      server.on('exit', (code) => fail(new Error(`serve.mjs exited with ${code}`)));
+    });
+    await page.goto(`http://127.0.0.1:${port}/some/sub/path/index.html`);
+    await expect(page.locator('body')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
+    await expect(page.locator('#fatal')).toBeHidden();
+    expectAgreement(await readouts(page), native(0.1));
+    await sweepDone(page);
+  } finally {
+    server.kill();
+    rmSync(host, { recursive: true, force: true });
+  }
 });
