@@ -7,6 +7,7 @@ cd "$ROOT"
 # cargo-installed tools (wasm-bindgen, wasm-pack) and npm's binaries (wasm-opt from npm's
 # binaryen, playwright) first, whether or not we were started by npm. node_modules/.bin must come
 # before /usr/bin: Debian's binaryen ships a wasm-opt that breaks the page (TOOLCHAIN.md).
+export HOME="${HOME:-$(getent passwd "$(id -u)" | cut -d: -f6)}"
 export PATH="$ROOT/node_modules/.bin:${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 # Bold only on a terminal, so CI logs stay plain text.
