@@ -9,7 +9,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, tick_in, value, Theme, MARKER, OVERLAY, PRIMARY,
+    backend, finite_runs, js_err, padded_range, thin, tick_in, value, Theme, MARKER, OVERLAY,
+    PRIMARY,
 };
 
 /// Which characteristic a curve shows.
@@ -108,7 +109,8 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
     if let Some((o, _, _)) = curve.overlay {
         ys.extend_from_slice(o);
     }
-    if let Some((_, v, o)) = curve.marker {
+    // A marker outside the ω range is not drawn, so its value must not stretch the y axis.
+    if let Some((_, v, o)) = curve.marker.filter(|m| (lo..=hi).contains(&m.0)) {
         ys.push(v);
         ys.extend(o);
     }
@@ -158,11 +160,13 @@ where
         .map_err(js_err)?;
     // The overlay goes on top, thinner, so that where the models agree both stay visible.
     for run in finite_runs(curve.omegas, curve.values) {
+        let run = thin(run, |p| cc.backend_coord(p));
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(theme.px(2.5))))
             .map_err(js_err)?;
     }
     if let Some((o, _, _)) = curve.overlay {
         for run in finite_runs(curve.omegas, o) {
+            let run = thin(run, |p| cc.backend_coord(p));
             cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(theme.px(1.5))))
                 .map_err(js_err)?;
         }

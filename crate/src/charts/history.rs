@@ -6,7 +6,7 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, tick_in, Theme, ENGAGED, OVERLAY, PRIMARY,
+    backend, finite_runs, js_err, padded_range, thin, tick_in, Theme, ENGAGED, OVERLAY, PRIMARY,
 };
 
 /// A series sampled at times `t`.
@@ -119,14 +119,16 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue>
 
     // The overlay goes on top, thinner, so that where the models agree both stay visible;
     // the page's legend says which colour is which model.
-    let (wide, thin) = (theme.px(2.5), theme.px(1.5));
+    let (wide, narrow) = (theme.px(2.5), theme.px(1.5));
     for run in finite_runs(&p.t[pr.clone()], &p.y[pr]) {
+        let run = thin(run, |p| cc.backend_coord(p));
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(wide)))
             .map_err(js_err)?;
     }
     if let (Some(o), Some(r)) = (chart.overlay, or) {
         for run in finite_runs(&o.t[r.clone()], &o.y[r]) {
-            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(thin)))
+            let run = thin(run, |p| cc.backend_coord(p));
+            cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(narrow)))
                 .map_err(js_err)?;
         }
     }

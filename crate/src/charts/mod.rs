@@ -161,3 +161,27 @@ pub fn finite_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
     }
     runs
 }
+
+/// Thins a run of points for drawing: a point is kept once it lies at least 10 device pixels
+/// right of the last one kept, or 2 pixels above or below it (and the last point always).
+///
+/// Why: plotters rounds every point to whole pixels, so a dense, gently sloping curve becomes
+/// a staircase of 1-pixel steps. Far-apart kept points are joined by long, antialiased
+/// segments instead, while steep parts (peaks, switching) keep every point that moves.
+pub fn thin<F: Fn(&(f64, f64)) -> (i32, i32)>(run: Vec<(f64, f64)>, to_px: F) -> Vec<(f64, f64)> {
+    let n = run.len();
+    let mut out = Vec::with_capacity(n);
+    let mut last: Option<(i32, i32)> = None;
+    for (i, p) in run.into_iter().enumerate() {
+        let px = to_px(&p);
+        let keep = match last {
+            None => true,
+            Some(l) => (px.0 - l.0).abs() >= 10 || (px.1 - l.1).abs() >= 2 || i + 1 == n,
+        };
+        if keep {
+            out.push(p);
+            last = Some(px);
+        }
+    }
+    out
+}
