@@ -10,11 +10,12 @@
  */
 import init, * as wasm from './pkg/vibromotor.js';
 import { CONTROLS, COARSE_POINTS, control } from './defs.js';
-import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash } from './state.js';
+import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash, pageCheck } from './state.js';
 import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
 import { Schematic } from './schematic.js';
-import { addPngButtons, download, historyCsv, sweepCsv } from './export.js';
+import { addPngButtons } from './export.js';
+import { fit, wireAnimation, wireExports, wireShare } from './wiring.js';
 import { showReadouts, showWarnings, modelNames, fmt } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -38,38 +39,6 @@ function fatal(text) {
   const box = $('fatal');
   box.hidden = false;
   box.textContent = text;
-}
-
-/** Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio. */
-function fit(canvas) {
-  const dpr = window.devicePixelRatio || 1;
-  const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
-  const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
-  if (canvas.width !== w || canvas.height !== h) {
-    canvas.width = w;
-    canvas.height = h;
-    return true;
-  }
-  return false;
-}
-
-/** Page-side checks of the values only the page uses (whole numbers, an ordered range). */
-function pageCheck(name, v, s) {
-  const whole = (lo, hi) => (Number.isInteger(v) && v >= lo && v <= hi ? null : `must be a whole number from ${lo} to ${hi}, got ${v}`);
-  switch (name) {
-    case 'periods':
-      return whole(1, 10000);
-    case 'max-periods':
-      return whole(1, 1000000);
-    case 'omega-points':
-      return whole(2, 2000);
-    case 'omega-min':
-      return v > 0 ? (v < s['omega-max'] ? null : `must be below ω_max = ${s['omega-max']}, got ${v}`) : `must be > 0, got ${v}`;
-    case 'omega-max':
-      return v > s['omega-min'] ? null : `must be above ω_min = ${s['omega-min']}, got ${v}`;
-    default:
-      return null;
-  }
 }
 
 async function main() {
@@ -259,16 +228,7 @@ async function main() {
   $('preset-defaults').addEventListener('click', () => applyState(paperParams(state), ['mu']));
   $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 0.1 }, ['mu']));
   $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 3 }, ['mu']));
-  $('share-link').addEventListener('click', async () => {
-    history.replaceState(null, '', encodeHash(state));
-    try {
-      await navigator.clipboard.writeText(location.href);
-      $('share-link').textContent = 'Link copied';
-    } catch {
-      $('share-link').textContent = 'Link is in the address bar';
-    }
-    setTimeout(() => ($('share-link').textContent = 'Copy link'), 2000);
-  });
+  wireShare(() => state);
 
   // The curves, computed by the worker pool.
   const box = $('box-eta');
@@ -358,41 +318,9 @@ async function main() {
   new ResizeObserver(refit).observe(document.querySelector('main'));
   addPngButtons(allCanvases);
 
-  const showPlaying = () => {
-    $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
-    $('anim-play').setAttribute('aria-pressed', String(schematic.playing));
-  };
-  const animate = {
-    play: () => (schematic.play(), showPlaying()),
-    step: () => (schematic.step(), showPlaying()),
-    reset: () => schematic.reset(),
-  };
-  $('anim-play').addEventListener('click', animate.play);
-  $('anim-step').addEventListener('click', animate.step);
-  $('anim-reset').addEventListener('click', animate.reset);
-  $('schematic').addEventListener('keydown', (ev) => {
-    const action = { ' ': animate.play, ArrowRight: animate.step, Home: animate.reset }[ev.key];
-    if (action) {
-      ev.preventDefault();
-      action();
-    }
-  });
-  $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
+  wireAnimation(schematic);
 
-  // Exports.
-  const stamp = () => `state ${encodeHash(state)}`;
-  $('export-history-csv').addEventListener('click', () => {
-    const names = modelNames(state);
-    const text = historyCsv(sim.history_series(), sim.overlay_series(), {
-      header: [`vibromotor time history, model: ${names[0]}${state.model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`, stamp(), 'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts'],
-    });
-    download('vibromotor-history.csv', new Blob([text], { type: 'text/csv' }));
-  });
-  $('export-sweep-csv').addEventListener('click', () => {
-    if (!curves) return;
-    const text = sweepCsv(curves, modelNames(state), { header: ['vibromotor characteristics against omega', stamp()] });
-    download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
-  });
+  wireExports({ sim, getState: () => state, getCurves: () => curves });
 
   /** Draws what is marked dirty; called from the animation frame. */
   function draw() {

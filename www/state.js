@@ -118,3 +118,22 @@ export function parseNumber(text) {
   const x = Number(t);
   return Number.isFinite(x) ? x : null;
 }
+
+/** Page-side checks of the values only the page uses (whole numbers, an ordered range). */
+export function pageCheck(name, v, s) {
+  const whole = (lo, hi) => (Number.isInteger(v) && v >= lo && v <= hi ? null : `must be a whole number from ${lo} to ${hi}, got ${v}`);
+  switch (name) {
+    case 'periods':
+      return whole(1, 10000);
+    case 'max-periods':
+      return whole(1, 1000000);
+    case 'omega-points':
+      return whole(2, 2000);
+    case 'omega-min':
+      return v > 0 ? (v < s['omega-max'] ? null : `must be below ω_max = ${s['omega-max']}, got ${v}`) : `must be > 0, got ${v}`;
+    case 'omega-max':
+      return v > s['omega-min'] ? null : `must be above ω_min = ${s['omega-min']}, got ${v}`;
+    default:
+      return null;
+  }
+}

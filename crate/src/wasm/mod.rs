@@ -31,18 +31,17 @@
 //! valid state. Series cross as one `Float64Array` per call; charts are drawn here, in Rust, on
 //! the canvases the page passes, so no series has to cross at all to be drawn.
 
+mod convert;
+mod draw;
 mod sweep;
 
 pub use sweep::sweep_packed;
 
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
 
-use crate::charts::curve::{self, Curve, Kind};
-use crate::charts::history::{self as time_chart, Series, TimeChart};
-use crate::charts::phase::{self, Orbit};
-use crate::{characteristics_from, history, Characteristics, History, Initial, Model, WarmStart};
-use crate::{Error, Params, Settings};
+use crate::{characteristics_from, history, Characteristics, Error, History, Model};
+use crate::{Params, Settings};
+use convert::{characteristics_object, js_error, js_message, pack_history, steady_orbit, to_js};
 
 thread_local! {
     /// The message of the last panic, kept so the page can show it: JavaScript itself only
@@ -65,94 +64,6 @@ pub fn start() {
 #[wasm_bindgen]
 pub fn last_panic() -> Option<String> {
     LAST_PANIC.with(|p| p.borrow().clone())
-}
-
-/// An engine error as a JavaScript `Error` carrying the engine's readable message.
-fn js_error(e: Error) -> JsValue {
-    js_sys::Error::new(&e.to_string()).into()
-}
-
-/// A JavaScript `Error` with the given message.
-fn js_message(message: &str) -> JsValue {
-    js_sys::Error::new(message).into()
-}
-
-/// A Rust value as a plain JavaScript object.
-fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
-    let ser = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
-    value
-        .serialize(&ser)
-        .map_err(|e| js_message(&format!("could not convert the result: {e}")))
-}
-
-/// The legend name of a model.
-fn model_name(model: Model) -> &'static str {
-    match model {
-        Model::Penalty => "penalty model (paper)",
-        Model::Clutch => "ideal clutch (λ → ∞)",
-    }
-}
-
-/// The characteristics as a plain object, with `dt_exceeds_chatter_bound` added so the page
-/// need not compare the numbers itself.
-fn characteristics_object(c: &Characteristics) -> Result<JsValue, JsValue> {
-    let obj = to_js(c)?;
-    js_sys::Reflect::set(
-        &obj,
-        &"dt_exceeds_chatter_bound".into(),
-        &c.dt_exceeds_chatter_bound().into(),
-    )?;
-    Ok(obj)
-}
-
-/// One time-history panel: canvas, caption, axis label, values, overlaid values.
-type Panel<'a> = (
-    HtmlCanvasElement,
-    &'a str,
-    &'a str,
-    &'a [f64],
-    Option<&'a [f64]>,
-);
-
-/// Samples of the steady orbit drawn in the phase portrait.
-const ORBIT_SAMPLES: usize = 400;
-
-/// One steady period, integrated by the engine from the period-boundary state `warm` that
-/// `characteristics_from` reached (the load's phase is zero there, as at t = 0). u2 is reset to
-/// zero: it drifts, and the phase portrait does not use it.
-fn steady_orbit(
-    params: &Params,
-    omega: f64,
-    settings: &Settings,
-    warm: WarmStart,
-) -> Result<History, Error> {
-    let [u1, _, v1, v2] = warm;
-    let p = Params {
-        initial: Initial {
-            u1,
-            u2: 0.0,
-            v1,
-            v2,
-        },
-        ..*params
-    };
-    history(
-        &p,
-        omega,
-        settings,
-        2.0 * std::f64::consts::PI / omega,
-        ORBIT_SAMPLES,
-    )
-}
-
-/// Packs a history as six consecutive blocks of n: t, u1, u2, v1, v2, engaged (1/0).
-fn pack_history(h: &History) -> Vec<f64> {
-    let mut out = Vec::with_capacity(6 * h.len());
-    for block in [&h.t, &h.u1, &h.u2, &h.v1, &h.v2] {
-        out.extend_from_slice(block);
-    }
-    out.extend(h.engaged.iter().map(|&e| if e { 1.0 } else { 0.0 }));
-    out
 }
 
 /// The long-lived simulator the page holds: parameters, settings, ω, and the latest results,
@@ -364,160 +275,5 @@ impl Simulator {
         // The same packing as the workers' `sweep_packed`, so the two never disagree.
         sweep_packed(to_js(&self.params)?, to_js(&self.settings)?, omegas)
             .map_err(|e| js_message(&e.as_string().unwrap_or_else(|| format!("{e:?}"))))
-    }
-
-    /// Draws the five time histories of the paper's Fig. 1–2 (u1, u2, du1/dt, du2/dt and
-    /// du1/dt − du2/dt) on five canvases over the window [t_from, t_to], the coupling's engaged
-    /// intervals shaded and the overlaid model, if any, in a second colour.
-    #[allow(clippy::too_many_arguments)]
-    pub fn draw_history(
-        &self,
-        u1: HtmlCanvasElement,
-        u2: HtmlCanvasElement,
-        v1: HtmlCanvasElement,
-        v2: HtmlCanvasElement,
-        w: HtmlCanvasElement,
-        t_from: f64,
-        t_to: f64,
-    ) -> Result<(), JsValue> {
-        let h = self
-            .history
-            .as_ref()
-            .ok_or_else(|| js_message("no history yet: call run_history first"))?;
-        let o = self.overlay_history.as_ref();
-        let rel =
-            |h: &History| -> Vec<f64> { h.v1.iter().zip(&h.v2).map(|(a, b)| a - b).collect() };
-        let (hw, ow) = (rel(h), o.map(rel));
-        let charts: [Panel; 5] = [
-            (
-                u1,
-                "u1 — displacement of mass 1 (the vibrating mass)",
-                "u1",
-                &h.u1,
-                o.map(|o| &o.u1[..]),
-            ),
-            (
-                u2,
-                "u2 — displacement of mass 2 (the translating mass)",
-                "u2",
-                &h.u2,
-                o.map(|o| &o.u2[..]),
-            ),
-            (
-                v1,
-                "du1/dt — velocity of mass 1",
-                "du1/dt",
-                &h.v1,
-                o.map(|o| &o.v1[..]),
-            ),
-            (
-                v2,
-                "du2/dt — velocity of mass 2",
-                "du2/dt",
-                &h.v2,
-                o.map(|o| &o.v2[..]),
-            ),
-            (
-                w,
-                "du1/dt − du2/dt — relative velocity (shaded: coupling engaged)",
-                "du1/dt − du2/dt",
-                &hw,
-                ow.as_deref(),
-            ),
-        ];
-        for (canvas, title, y_desc, y, oy) in charts {
-            let overlay = match (o, oy) {
-                (Some(o), Some(oy)) => Some(Series { t: &o.t, y: oy }),
-                _ => None,
-            };
-            time_chart::draw(
-                canvas,
-                &TimeChart {
-                    title,
-                    y_desc,
-                    primary: Series { t: &h.t, y },
-                    engaged: &h.engaged,
-                    overlay,
-                    window: (t_from, t_to),
-                },
-            )?;
-        }
-        Ok(())
-    }
-
-    /// Draws the phase portrait of mass 1 (du1/dt against u1): the latest history pale and the
-    /// steady orbit found by the last `characteristics()` call bold (the history's last period
-    /// when there is none).
-    pub fn draw_phase(&self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
-        let h = self
-            .history
-            .as_ref()
-            .ok_or_else(|| js_message("no history yet: call run_history first"))?;
-        fn orbit<'a>(h: &'a History, steady: Option<&'a History>, m: Model) -> Orbit<'a> {
-            Orbit {
-                t: &h.t,
-                u1: &h.u1,
-                v1: &h.v1,
-                steady: steady.map(|s| (&s.u1[..], &s.v1[..])),
-                name: model_name(m),
-            }
-        }
-        let primary = orbit(h, self.orbit.as_ref(), self.settings.model);
-        let overlay = self.overlay_history.as_ref().map(|o| {
-            orbit(
-                o,
-                self.overlay_orbit.as_ref(),
-                self.overlay_settings().model,
-            )
-        });
-        let period = 2.0 * std::f64::consts::PI / self.omega;
-        phase::draw(canvas, primary, overlay, period)
-    }
-
-    /// Draws one characteristic against ω: `kind` is "eta", "mean_v2", "a_n" or "a_v";
-    /// `values` (and `overlay`, empty for none) are given at `omegas`, typically from the
-    /// worker pool. The marker sits at the current ω with the value from the last
-    /// `characteristics()` call.
-    pub fn draw_curve(
-        &self,
-        canvas: HtmlCanvasElement,
-        kind: &str,
-        omegas: &[f64],
-        values: &[f64],
-        overlay: &[f64],
-        log_x: bool,
-    ) -> Result<(), JsValue> {
-        let kind = Kind::parse(kind)?;
-        let pick = |c: &Characteristics| match kind {
-            Kind::MeanV2 => c.mean_v2,
-            Kind::An => c.a_n,
-            Kind::Av => c.a_v,
-            Kind::Eta => c.eta,
-        };
-        let marker = self.characteristics.as_ref().map(|c| {
-            (
-                self.omega,
-                pick(c),
-                self.overlay_characteristics.as_ref().map(pick),
-            )
-        });
-        let overlay = (!overlay.is_empty()).then(|| {
-            (
-                overlay,
-                model_name(self.settings.model),
-                model_name(self.overlay_settings().model),
-            )
-        });
-        curve::draw(
-            canvas,
-            &Curve {
-                kind,
-                omegas,
-                values,
-                overlay,
-                log_x,
-                marker,
-            },
-        )
     }
 }

@@ -1,0 +1,87 @@
+//! Conversions between the engine's types and JavaScript values, and the small computations
+//! the bindings compose from engine calls (packing, the steady orbit).
+
+use wasm_bindgen::prelude::*;
+
+use crate::{
+    history, Characteristics, Error, History, Initial, Model, Params, Settings, WarmStart,
+};
+
+/// An engine error as a JavaScript `Error` carrying the engine's readable message.
+pub(super) fn js_error(e: Error) -> JsValue {
+    js_sys::Error::new(&e.to_string()).into()
+}
+
+/// A JavaScript `Error` with the given message.
+pub(super) fn js_message(message: &str) -> JsValue {
+    js_sys::Error::new(message).into()
+}
+
+/// A Rust value as a plain JavaScript object.
+pub(super) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    let ser = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
+    value
+        .serialize(&ser)
+        .map_err(|e| js_message(&format!("could not convert the result: {e}")))
+}
+
+/// The legend name of a model.
+pub(super) fn model_name(model: Model) -> &'static str {
+    match model {
+        Model::Penalty => "penalty model (paper)",
+        Model::Clutch => "ideal clutch (λ → ∞)",
+    }
+}
+
+/// The characteristics as a plain object, with `dt_exceeds_chatter_bound` added so the page
+/// need not compare the numbers itself.
+pub(super) fn characteristics_object(c: &Characteristics) -> Result<JsValue, JsValue> {
+    let obj = to_js(c)?;
+    js_sys::Reflect::set(
+        &obj,
+        &"dt_exceeds_chatter_bound".into(),
+        &c.dt_exceeds_chatter_bound().into(),
+    )?;
+    Ok(obj)
+}
+
+/// Samples of the steady orbit drawn in the phase portrait.
+const ORBIT_SAMPLES: usize = 400;
+
+/// One steady period, integrated by the engine from the period-boundary state `warm` that
+/// `characteristics_from` reached (the load's phase is zero there, as at t = 0). u2 is reset to
+/// zero: it drifts, and the phase portrait does not use it.
+pub(super) fn steady_orbit(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    warm: WarmStart,
+) -> Result<History, Error> {
+    let [u1, _, v1, v2] = warm;
+    let p = Params {
+        initial: Initial {
+            u1,
+            u2: 0.0,
+            v1,
+            v2,
+        },
+        ..*params
+    };
+    history(
+        &p,
+        omega,
+        settings,
+        2.0 * std::f64::consts::PI / omega,
+        ORBIT_SAMPLES,
+    )
+}
+
+/// Packs a history as six consecutive blocks of n: t, u1, u2, v1, v2, engaged (1/0).
+pub(super) fn pack_history(h: &History) -> Vec<f64> {
+    let mut out = Vec::with_capacity(6 * h.len());
+    for block in [&h.t, &h.u1, &h.u2, &h.v1, &h.v2] {
+        out.extend_from_slice(block);
+    }
+    out.extend(h.engaged.iter().map(|&e| if e { 1.0 } else { 0.0 }));
+    out
+}

@@ -1,0 +1,179 @@
+//! The drawing methods of [`Simulator`]: they hand the latest results, which never leave
+//! Rust, and the canvases the page passes to the chart modules.
+
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use super::convert::{js_message, model_name};
+use super::Simulator;
+use crate::charts::curve::{self, Curve, Kind};
+use crate::charts::history::{self as time_chart, Series, TimeChart};
+use crate::charts::phase::{self, Orbit};
+use crate::{Characteristics, History, Model};
+
+/// One time-history panel: canvas, caption, axis label, values, overlaid values.
+type Panel<'a> = (
+    HtmlCanvasElement,
+    &'a str,
+    &'a str,
+    &'a [f64],
+    Option<&'a [f64]>,
+);
+
+#[wasm_bindgen]
+impl Simulator {
+    /// Draws the five time histories of the paper's Fig. 1–2 (u1, u2, du1/dt, du2/dt and
+    /// du1/dt − du2/dt) on five canvases over the window [t_from, t_to], the coupling's engaged
+    /// intervals shaded and the overlaid model, if any, in a second colour.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_history(
+        &self,
+        u1: HtmlCanvasElement,
+        u2: HtmlCanvasElement,
+        v1: HtmlCanvasElement,
+        v2: HtmlCanvasElement,
+        w: HtmlCanvasElement,
+        t_from: f64,
+        t_to: f64,
+    ) -> Result<(), JsValue> {
+        let h = self
+            .history
+            .as_ref()
+            .ok_or_else(|| js_message("no history yet: call run_history first"))?;
+        let o = self.overlay_history.as_ref();
+        let rel =
+            |h: &History| -> Vec<f64> { h.v1.iter().zip(&h.v2).map(|(a, b)| a - b).collect() };
+        let (hw, ow) = (rel(h), o.map(rel));
+        let charts: [Panel; 5] = [
+            (
+                u1,
+                "u1 — displacement of mass 1 (the vibrating mass)",
+                "u1",
+                &h.u1,
+                o.map(|o| &o.u1[..]),
+            ),
+            (
+                u2,
+                "u2 — displacement of mass 2 (the translating mass)",
+                "u2",
+                &h.u2,
+                o.map(|o| &o.u2[..]),
+            ),
+            (
+                v1,
+                "du1/dt — velocity of mass 1",
+                "du1/dt",
+                &h.v1,
+                o.map(|o| &o.v1[..]),
+            ),
+            (
+                v2,
+                "du2/dt — velocity of mass 2",
+                "du2/dt",
+                &h.v2,
+                o.map(|o| &o.v2[..]),
+            ),
+            (
+                w,
+                "du1/dt − du2/dt — relative velocity (shaded: coupling engaged)",
+                "du1/dt − du2/dt",
+                &hw,
+                ow.as_deref(),
+            ),
+        ];
+        for (canvas, title, y_desc, y, oy) in charts {
+            let overlay = match (o, oy) {
+                (Some(o), Some(oy)) => Some(Series { t: &o.t, y: oy }),
+                _ => None,
+            };
+            time_chart::draw(
+                canvas,
+                &TimeChart {
+                    title,
+                    y_desc,
+                    primary: Series { t: &h.t, y },
+                    engaged: &h.engaged,
+                    overlay,
+                    window: (t_from, t_to),
+                },
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Draws the phase portrait of mass 1 (du1/dt against u1): the latest history pale and the
+    /// steady orbit found by the last `characteristics()` call bold (the history's last period
+    /// when there is none).
+    pub fn draw_phase(&self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
+        let h = self
+            .history
+            .as_ref()
+            .ok_or_else(|| js_message("no history yet: call run_history first"))?;
+        fn orbit<'a>(h: &'a History, steady: Option<&'a History>, m: Model) -> Orbit<'a> {
+            Orbit {
+                t: &h.t,
+                u1: &h.u1,
+                v1: &h.v1,
+                steady: steady.map(|s| (&s.u1[..], &s.v1[..])),
+                name: model_name(m),
+            }
+        }
+        let primary = orbit(h, self.orbit.as_ref(), self.settings.model);
+        let overlay = self.overlay_history.as_ref().map(|o| {
+            orbit(
+                o,
+                self.overlay_orbit.as_ref(),
+                self.overlay_settings().model,
+            )
+        });
+        let period = 2.0 * std::f64::consts::PI / self.omega;
+        phase::draw(canvas, primary, overlay, period)
+    }
+
+    /// Draws one characteristic against ω: `kind` is "eta", "mean_v2", "a_n" or "a_v";
+    /// `values` (and `overlay`, empty for none) are given at `omegas`, typically from the
+    /// worker pool. The marker sits at the current ω with the value from the last
+    /// `characteristics()` call.
+    pub fn draw_curve(
+        &self,
+        canvas: HtmlCanvasElement,
+        kind: &str,
+        omegas: &[f64],
+        values: &[f64],
+        overlay: &[f64],
+        log_x: bool,
+    ) -> Result<(), JsValue> {
+        let kind = Kind::parse(kind)?;
+        let pick = |c: &Characteristics| match kind {
+            Kind::MeanV2 => c.mean_v2,
+            Kind::An => c.a_n,
+            Kind::Av => c.a_v,
+            Kind::Eta => c.eta,
+        };
+        let marker = self.characteristics.as_ref().map(|c| {
+            (
+                self.omega,
+                pick(c),
+                self.overlay_characteristics.as_ref().map(pick),
+            )
+        });
+        let overlay = (!overlay.is_empty()).then(|| {
+            (
+                overlay,
+                model_name(self.settings.model),
+                model_name(self.overlay_settings().model),
+            )
+        });
+        curve::draw(
+            canvas,
+            &Curve {
+                kind,
+                omegas,
+                values,
+                overlay,
+                log_x,
+                marker,
+            },
+        )
+    }
+}

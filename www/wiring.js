@@ -1,0 +1,79 @@
+/**
+ * Wiring of the page's smaller parts: canvas sizing, the animation buttons and keys, the
+ * exports and the share link. Each takes what it needs as arguments, so main.js stays about
+ * the flow of an edit.
+ */
+import { download, historyCsv, sweepCsv } from './export.js';
+import { encodeHash } from './state.js';
+import { modelNames } from './readouts.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio. */
+export function fit(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+    return true;
+  }
+  return false;
+}
+
+/** Play / pause, step and reset buttons, the speed select, and keys on the focused schematic. */
+export function wireAnimation(schematic) {
+  const showPlaying = () => {
+    $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
+    $('anim-play').setAttribute('aria-pressed', String(schematic.playing));
+  };
+  const animate = {
+    play: () => (schematic.play(), showPlaying()),
+    step: () => (schematic.step(), showPlaying()),
+    reset: () => schematic.reset(),
+  };
+  $('anim-play').addEventListener('click', animate.play);
+  $('anim-step').addEventListener('click', animate.step);
+  $('anim-reset').addEventListener('click', animate.reset);
+  $('schematic').addEventListener('keydown', (ev) => {
+    const action = { ' ': animate.play, ArrowRight: animate.step, Home: animate.reset }[ev.key];
+    if (action) {
+      ev.preventDefault();
+      action();
+    }
+  });
+  $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
+}
+
+/** The CSV buttons of the history and of the curves. */
+export function wireExports({ sim, getState, getCurves }) {
+  const stamp = () => `state ${encodeHash(getState())}`;
+  $('export-history-csv').addEventListener('click', () => {
+    const names = modelNames(getState());
+    const text = historyCsv(sim.history_series(), sim.overlay_series(), {
+      header: [`vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`, stamp(), 'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts'],
+    });
+    download('vibromotor-history.csv', new Blob([text], { type: 'text/csv' }));
+  });
+  $('export-sweep-csv').addEventListener('click', () => {
+    const curves = getCurves();
+    if (!curves) return;
+    const text = sweepCsv(curves, modelNames(getState()), { header: ['vibromotor characteristics against omega', stamp()] });
+    download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
+  });
+}
+
+/** The "Copy link" button: the URL hash holds the whole state. */
+export function wireShare(getState) {
+  $('share-link').addEventListener('click', async () => {
+    history.replaceState(null, '', encodeHash(getState()));
+    try {
+      await navigator.clipboard.writeText(location.href);
+      $('share-link').textContent = 'Link copied';
+    } catch {
+      $('share-link').textContent = 'Link is in the address bar';
+    }
+    setTimeout(() => ($('share-link').textContent = 'Copy link'), 2000);
+  });
+}
