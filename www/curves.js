@@ -62,10 +62,11 @@ class MainThreadPool {
 /** Runs the sweeps for the page and keeps the latest finished curves. */
 export class Curves {
   /**
-   * @param {object} hooks  onResult(curves), onState(state, text, fraction), onError(message);
-   *                        `sweepPacked` is the engine's function for the main-thread fallback.
+   * @param {object} hooks  onResult(curves), onState(state, text, fraction), onError(message),
+   *                        onNotice(message); `sweepPacked` is the engine's function for the
+   *                        main-thread fallback.
    */
-  constructor({ onResult, onState, onError, sweepPacked }) {
+  constructor({ onResult, onState, onError, onNotice, sweepPacked }) {
     this.hooks = { onResult, onState, onError };
     this.generation = 0;
     this.jobs = [];
@@ -74,7 +75,7 @@ export class Curves {
     try {
       this.pool = new SweepPool({});
       this.ready = this.pool.ready.catch((err) => {
-        onError(`Web Workers could not start (${err.message}); the curves are computed on the page instead, more slowly.`);
+        onNotice(`Web Workers could not start (${err.message}); the curves are computed on the page instead, more slowly.`);
         this.pool = this.fallback;
       });
     } catch (err) {

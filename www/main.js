@@ -55,6 +55,7 @@ async function main() {
   let curves = null;
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
+  let poolNotice = null; // why the curves are computed on the page, if they are
   const dirty = { history: true, curves: true, hash: false };
 
   /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
@@ -252,6 +253,10 @@ async function main() {
       sweepError = message;
       dirty.warnings = true;
     },
+    onNotice: (message) => {
+      poolNotice = message;
+      dirty.warnings = true;
+    },
   });
   function startCurves() {
     sweepError = null;
@@ -347,7 +352,7 @@ async function main() {
     }
     if (dirty.warnings && result) {
       dirty.warnings = false;
-      showWarnings($('warnings'), { result, state, curves, sweepError, refusal, fixes });
+      showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, fixes });
     }
     if (dirty.hash) {
       dirty.hash = false;

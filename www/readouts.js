@@ -58,7 +58,7 @@ function unsteady(r) {
  * Rebuilds the warnings region. Each warning says what is wrong, why it matters, and offers
  * the fix as a button (`fix-dt-auto`, `fix-more-periods`).
  */
-export function showWarnings(container, { result, state, curves, sweepError, refusal, fixes }) {
+export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, fixes }) {
   const items = [];
   const c = result.chars;
   const button = (id, text, action) => el('button', { type: 'button', id, class: 'fix', text, onclick: action });
@@ -85,6 +85,12 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   }
   if (sweepError) items.push([`The curves could not be computed: ${sweepError}`]);
   if (refusal) items.push([refusal]);
+  if (poolNotice) items.push([poolNotice]);
+  // The region is aria-live: rebuilding it with the same words on every slider step would
+  // make a screen reader repeat them, so it changes only when the words do.
+  const key = items.map(([text]) => text).join('\n');
+  if (container.dataset.key === key) return;
+  container.dataset.key = key;
   container.replaceChildren(
     ...items.map(([text, fix]) => el('div', { class: 'warning' }, el('span', { class: 'icon', 'aria-hidden': 'true', text: '⚠' }), el('p', { text }), fix ?? null)),
   );
