@@ -323,6 +323,28 @@ async function main() {
   new ResizeObserver(refit).observe(document.querySelector('main'));
   addPngButtons(allCanvases);
 
+  // A playback cursor over each time history, placed where the schematic's time falls; the
+  // charts themselves are not redrawn for it.
+  const cursors = HISTORY_IDS.map((id) => {
+    const line = el('div', { class: 'cursor', 'aria-hidden': 'true' });
+    $(id).parentElement.append(line);
+    return line;
+  });
+  let plotExtent = null; // { left, right (device px), from, to } of the last history drawn
+  let cursorT = null;
+  function placeCursors(t) {
+    if (t === cursorT || !plotExtent) return;
+    cursorT = t;
+    const { left, right, from, to } = plotExtent;
+    const inside = t >= from && t <= to && to > from;
+    const dpr = $('chart-u1').width / Math.max(1, $('chart-u1').clientWidth);
+    const x = (left + ((t - from) / (to - from)) * (right - left)) / dpr;
+    for (const line of cursors) {
+      line.hidden = !inside;
+      line.style.left = `${x}px`;
+    }
+  }
+
   wireAnimation(schematic);
 
   wireExports({ sim, getState: () => state, getCurves: () => curves });
@@ -334,7 +356,9 @@ async function main() {
       const h = result.summary;
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
-      sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
+      const [left, right] = sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
+      plotExtent = { left, right, from, to: h.t_end };
+      cursorT = null;
       $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods of T = 2π/ω = ${fmt(period)}, time step ${fmt(h.dt)}, ${h.samples} samples shown`;
       sim.draw_phase($('chart-phase'));
       showReadouts(result, state);
@@ -367,6 +391,7 @@ async function main() {
       fatal(`Drawing failed: ${messageOf(e)}`);
     }
     schematic.tick(now);
+    placeCursors(schematic.t);
     requestAnimationFrame(frame);
   }
 

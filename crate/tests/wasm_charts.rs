@@ -64,16 +64,19 @@ fn history_chart_draws_pixels_on_a_real_canvas() {
     let canvases: Vec<HtmlCanvasElement> = (0..5).map(|_| canvas(600, 200)).collect();
     let before = pixels(&canvases[0]);
     assert_eq!(inked(&before), 0, "a new canvas starts blank");
-    sim.draw_history(
-        canvases[0].clone(),
-        canvases[1].clone(),
-        canvases[2].clone(),
-        canvases[3].clone(),
-        canvases[4].clone(),
-        0.0,
-        t_end,
-    )
-    .unwrap();
+    let extent = sim
+        .draw_history(
+            canvases[0].clone(),
+            canvases[1].clone(),
+            canvases[2].clone(),
+            canvases[3].clone(),
+            canvases[4].clone(),
+            0.0,
+            t_end,
+        )
+        .unwrap();
+    // The plotting area lies inside the canvas, right of the y labels.
+    assert!(extent[0] > 20.0 && extent[1] <= 600.0 && extent[0] < extent[1]);
     for c in &canvases {
         let after = pixels(c);
         let changed = before.iter().zip(&after).filter(|(a, b)| a != b).count();

@@ -67,8 +67,10 @@ fn engaged_intervals(
     out
 }
 
-/// Draws one time-history chart on `canvas`.
-pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue> {
+/// Draws one time-history chart on `canvas`; returns the plotting area's horizontal extent in
+/// device pixels, [left, right), where t runs from the window's start to its end, so the page
+/// can place a playback cursor over the chart without redrawing it.
+pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), JsValue> {
     let theme = Theme::for_canvas(&canvas);
     let root = backend(canvas)?.into_drawing_area();
     root.fill(&WHITE).map_err(js_err)?;
@@ -132,5 +134,7 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(), JsValue>
                 .map_err(js_err)?;
         }
     }
-    root.present().map_err(js_err)
+    let (x, _) = cc.plotting_area().get_pixel_range();
+    root.present().map_err(js_err)?;
+    Ok((x.start, x.end))
 }

@@ -24,7 +24,9 @@ type Panel<'a> = (
 impl Simulator {
     /// Draws the five time histories of the paper's Fig. 1–2 (u1, u2, du1/dt, du2/dt and
     /// du1/dt − du2/dt) on five canvases over the window [t_from, t_to], the coupling's engaged
-    /// intervals shaded and the overlaid model, if any, in a second colour.
+    /// intervals shaded and the overlaid model, if any, in a second colour. Returns the plotting
+    /// area's [left, right) in device pixels, the same on all five charts when they have the
+    /// same width: where t_from and t_to fall, for a playback cursor drawn by the page.
     #[allow(clippy::too_many_arguments)]
     pub fn draw_history(
         &self,
@@ -35,7 +37,7 @@ impl Simulator {
         w: HtmlCanvasElement,
         t_from: f64,
         t_to: f64,
-    ) -> Result<(), JsValue> {
+    ) -> Result<Vec<f64>, JsValue> {
         let h = self
             .history
             .as_ref()
@@ -81,12 +83,13 @@ impl Simulator {
                 ow.as_deref(),
             ),
         ];
+        let mut extent = (0, 0);
         for (canvas, title, y_desc, y, oy) in charts {
             let overlay = match (o, oy) {
                 (Some(o), Some(oy)) => Some(Series { t: &o.t, y: oy }),
                 _ => None,
             };
-            time_chart::draw(
+            extent = time_chart::draw(
                 canvas,
                 &TimeChart {
                     title,
@@ -98,7 +101,7 @@ impl Simulator {
                 },
             )?;
         }
-        Ok(())
+        Ok(vec![f64::from(extent.0), f64::from(extent.1)])
     }
 
     /// Draws the phase portrait of mass 1 (du1/dt against u1): the latest history pale and the

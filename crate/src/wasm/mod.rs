@@ -21,6 +21,7 @@
 //! sim.overlay_characteristics();      // the overlaid model's, or undefined
 //! sim.sweep(Float64Array.of(0.1, 1, 3)); // Float64Array, 8 blocks of n (see `sweep_packed`)
 //! sim.draw_history(cU1, cU2, cV1, cV2, cW, t_from, t_to); // five <canvas>, the time window
+//!                                     //   → [left, right] of the plot area in device pixels
 //! sim.draw_phase(canvas);
 //! sim.draw_curve(canvas, 'eta', omegas, values, overlay_values, log_x); // kind: 'eta' |
 //!                                     //   'mean_v2' | 'a_n' | 'a_v'; overlay may be empty
