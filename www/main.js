@@ -333,10 +333,12 @@ async function main() {
   let plotExtent = null; // { left, right (device px), from, to } of the last history drawn
   let cursorT = null;
   function placeCursors(t) {
-    if (t === cursorT || !plotExtent) return;
-    cursorT = t;
+    const key = `${t}:${schematic.playing}`;
+    if (key === cursorT || !plotExtent) return;
+    cursorT = key;
     const { left, right, from, to } = plotExtent;
-    const inside = t >= from && t <= to && to > from;
+    // At t = 0 before any playback the line would only double the y axis, so it waits.
+    const inside = t >= from && t <= to && to > from && (t > 0 || schematic.playing);
     const dpr = $('chart-u1').width / Math.max(1, $('chart-u1').clientWidth);
     const x = (left + ((t - from) / (to - from)) * (right - left)) / dpr;
     for (const line of cursors) {
