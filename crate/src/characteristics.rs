@@ -50,6 +50,9 @@ pub struct Characteristics {
     pub chatter_bound: f64,
     /// Fraction of the reported period during which the coupling was engaged.
     pub engaged_fraction: f64,
+    /// Whether dt exceeded the chatter bound, so the coupling may have switched on and off
+    /// every step instead of holding the masses together.
+    pub dt_exceeds_chatter_bound: bool,
 }
 
 impl Characteristics {
@@ -94,12 +97,13 @@ impl Characteristics {
             steps_per_period,
             chatter_bound,
             engaged_fraction: sums.engaged_time / period,
+            dt_exceeds_chatter_bound: dt > chatter_bound,
         }
     }
 
     /// Whether the time step exceeded the chatter bound, so the coupling may have switched on
     /// and off every step instead of holding the masses together.
     pub fn dt_exceeds_chatter_bound(&self) -> bool {
-        self.dt > self.chatter_bound
+        self.dt_exceeds_chatter_bound
     }
 }

@@ -69,7 +69,6 @@ impl Clutch {
     /// The state at time `t` from displacements and velocities. Where mass 1 is faster the
     /// clutch engages at once as a perfectly plastic contact that conserves momentum.
     pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> ClutchState {
-        let mu = self.params.mu;
         let mut s = ClutchState {
             t,
             u1,
@@ -80,14 +79,12 @@ impl Clutch {
             a2: 0.0,
             locked: false,
         };
-        if v1 > v2 {
-            let v = (v1 + mu * v2) / (1.0 + mu);
-            (s.v1, s.v2, s.locked) = (v, v, true);
-        }
         self.set_accelerations(&mut s);
+        if s.v1 > s.v2 {
+            self.switch_mode(&mut s);
+        }
         if s.locked && self.contact_force(&s) < 0.0 {
-            s.locked = false;
-            self.set_accelerations(&mut s);
+            self.switch_mode(&mut s);
         }
         s
     }
@@ -95,7 +92,7 @@ impl Clutch {
     /// Sets the accelerations from the equations of motion of the current mode.
     fn set_accelerations(&self, s: &mut ClutchState) {
         let p = &self.params;
-        let drive = p.a * (self.omega * s.t).sin() - p.h1 * s.v1 - p.n1 * p.n1 * s.u1;
+        let drive = p.a * crate::math::sin(self.omega * s.t) - p.h1 * s.v1 - p.n1 * p.n1 * s.u1;
         if s.locked {
             let a = (drive + p.f2 - p.h2 * s.v2) / (1.0 + p.mu);
             (s.a1, s.a2) = (a, a);
@@ -124,7 +121,7 @@ impl Clutch {
         let p = &self.params;
         let (hd, q, k) = (0.5 * h, 0.25 * h * h, p.n1 * p.n1);
         let t = from.t + h;
-        let load = p.a * (self.omega * t).sin();
+        let load = p.a * crate::math::sin(self.omega * t);
         let u1p = from.u1 + h * from.v1 + q * from.a1;
         let u2p = from.u2 + h * from.v2 + q * from.a2;
         let v1p = from.v1 + hd * from.a1;
@@ -155,61 +152,55 @@ impl Clutch {
         let t_end = state.t + self.dt;
         let mut h = self.dt;
         for event in 0..=MAX_EVENTS_PER_STEP {
+            let last = event == MAX_EVENTS_PER_STEP;
+            if !last && self.switching(state) > 0.0 {
+                // Already past the mode's limit (a grazing contact, or a state set from
+                // outside, as by a Newton jump): switch before moving on.
+                self.switch_mode(state);
+                continue;
+            }
             let trial = self.substep(state, h);
-            let g0 = self.switching(state);
-            if event == MAX_EVENTS_PER_STEP || self.switching(&trial) <= 0.0 || g0 > 0.0 {
+            let g1 = self.switching(&trial);
+            if last || g1 <= 0.0 {
                 self.add_piece(sums, state, &trial, h);
                 *state = trial;
                 break;
             }
-            let theta = self.locate(state, h, g0, self.switching(&trial));
+            let (theta, iterations) = crate::root::locate_crossing(
+                |theta| {
+                    let g = self.switching(&self.substep(state, theta * h));
+                    (g, g > 0.0)
+                },
+                self.switching(state),
+                g1,
+            );
+            sums.substeps += iterations + 1;
             let mut mid = self.substep(state, theta * h);
             self.add_piece(sums, state, &mid, theta * h);
-            mid.locked = !mid.locked;
-            if mid.locked {
-                mid.v2 = mid.v1;
-            }
-            self.set_accelerations(&mut mid);
+            self.switch_mode(&mut mid);
             *state = mid;
             h *= 1.0 - theta;
         }
         state.t = t_end;
     }
 
-    /// Finds θ in (0, 1] where the switching function of a substep θ·h crosses zero
-    /// (regula falsi, Illinois variant), `g0 ≤ 0 < g1` at the ends.
-    fn locate(&self, from: &ClutchState, h: f64, g0: f64, g1: f64) -> f64 {
-        let (mut lo, mut hi, mut g_lo, mut g_hi) = (0.0_f64, 1.0_f64, g0, g1);
-        let mut side = 0i8;
-        for _ in 0..60 {
-            let mut theta = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-            if !(theta > lo && theta < hi) {
-                theta = 0.5 * (lo + hi);
-            }
-            let g = self.switching(&self.substep(from, theta * h));
-            if g <= 0.0 {
-                (lo, g_lo) = (theta, g);
-                if side == -1 {
-                    g_hi *= 0.5;
-                }
-                side = -1;
-            } else {
-                (hi, g_hi) = (theta, g);
-                if side == 1 {
-                    g_lo *= 0.5;
-                }
-                side = 1;
-            }
-            if hi - lo < 1e-13 {
-                break;
-            }
+    /// Locks free masses or frees locked ones. Locking is a perfectly plastic contact that
+    /// conserves momentum; at a located crossing the velocities are equal already.
+    fn switch_mode(&self, s: &mut ClutchState) {
+        if s.locked {
+            s.locked = false;
+        } else {
+            let v = (s.v1 + self.params.mu * s.v2) / (1.0 + self.params.mu);
+            (s.v1, s.v2, s.locked) = (v, v, true);
         }
-        // The upper end is past the crossing, so the mode change is certain to be due there.
-        hi
+        self.set_accelerations(s);
     }
 
     fn add_piece(&self, sums: &mut Integrals, a: &ClutchState, b: &ClutchState, h: f64) {
-        let (sa, sb) = ((self.omega * a.t).sin(), (self.omega * b.t).sin());
+        let (sa, sb) = (
+            crate::math::sin(self.omega * a.t),
+            crate::math::sin(self.omega * b.t),
+        );
         let half = 0.5 * h;
         sums.v1_sin += half * (a.v1 * sa + b.v1 * sb);
         sums.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);

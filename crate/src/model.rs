@@ -135,7 +135,7 @@ impl Params {
 
     /// The load vector F of eq. (5) at time t.
     pub fn load(&self, omega: f64, t: f64) -> Vector2<f64> {
-        Vector2::new(self.a * (omega * t).sin(), self.f2)
+        Vector2::new(self.a * crate::math::sin(omega * t), self.f2)
     }
 
     /// The chatter bound 2μ/(λ(1+μ)) on the time step.
@@ -149,6 +149,20 @@ impl Params {
             f64::INFINITY
         } else {
             2.0 * self.mu / (self.lambda * (1.0 + self.mu))
+        }
+    }
+
+    /// The largest time step for which the trapezoidal rule keeps the sign of every decaying
+    /// mode of the engaged system: 2/k, with k = λ(1 + 1/μ) + h1 + h2/μ, the trace of
+    /// M⁻¹(C + Ĉ), which bounds the fastest decay rate from above. It is at most the
+    /// [`chatter_bound`](Self::chatter_bound), which ignores h1 and h2, and it is what the
+    /// automatic time step respects.
+    pub fn stable_step(&self) -> f64 {
+        let rate = self.lambda * (1.0 + 1.0 / self.mu) + self.h1 + self.h2 / self.mu;
+        if rate > 0.0 {
+            2.0 / rate
+        } else {
+            f64::INFINITY
         }
     }
 }

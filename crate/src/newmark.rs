@@ -67,6 +67,8 @@ pub struct Integrals {
     pub w_sq_engaged: f64,
     /// Time spent with the coupling engaged.
     pub engaged_time: f64,
+    /// Substeps taken besides the whole steps, to locate and cross switches: part of the work.
+    pub substeps: u64,
 }
 
 impl Integrals {
@@ -150,6 +152,7 @@ impl Stepper {
                 i22: inv[(1, 1)],
             }
         };
+        let (rot_sin, rot_cos) = crate::math::sin_cos(omega * dt);
         Self {
             dt,
             omega,
@@ -159,8 +162,8 @@ impl Stepper {
             mu: params.mu,
             amplitude: params.a,
             f2: params.f2,
-            rot_sin: (omega * dt).sin(),
-            rot_cos: (omega * dt).cos(),
+            rot_sin,
+            rot_cos,
             modes: [mode(c), mode(c + c_hat)],
         }
     }
@@ -168,7 +171,7 @@ impl Stepper {
     /// The state at time `t` with the given displacements and velocities, its accelerations
     /// taken from the equations of motion with the coupling as the switch rule sets it there.
     pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> State {
-        let (sin, cos) = (self.omega * t).sin_cos();
+        let (sin, cos) = crate::math::sin_cos(self.omega * t);
         let cs = &self.modes[usize::from(v1 > v2)];
         // M a = F − Cₛ v − K u with M = diag(1, μ).
         let f1 = self.amplitude * sin - cs.c11 * v1 - cs.c12 * v2 - self.k11 * u1;
@@ -293,42 +296,19 @@ impl Stepper {
         engaged: bool,
         acc: &mut Integrals,
     ) -> f64 {
-        let w = |s: &State| s.v1 - s.v2;
-        // Regula falsi with the Illinois modification on θ ∈ [0, 1]: g(θ) is the relative
-        // velocity after a substep of θ·dt; g(0) and g(1) lie on opposite sides of zero.
-        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-        let (mut g_lo, mut g_hi) = (w(before), w(after));
-        let mut theta = 0.5;
-        let mut side = 0i8;
-        for _ in 0..60 {
-            theta = if g_hi != g_lo {
-                (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-            } else {
-                0.5 * (lo + hi)
-            };
-            if !(lo..=hi).contains(&theta) {
-                theta = 0.5 * (lo + hi);
-            }
-            let g = w(&self.substep(before, theta * self.dt, engaged));
-            if (g > 0.0) == engaged {
-                lo = theta;
-                g_lo = g;
-                if side == -1 {
-                    g_hi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = theta;
-                g_hi = g;
-                if side == 1 {
-                    g_lo *= 0.5;
-                }
-                side = 1;
-            }
-            if hi - lo < 1e-13 || g == 0.0 {
-                break;
-            }
-        }
+        // The switching function is the relative velocity, signed to turn positive where the
+        // mode must change.
+        let sign = if engaged { -1.0 } else { 1.0 };
+        let g = |s: &State| sign * (s.v1 - s.v2);
+        let (theta, iterations) = crate::root::locate_crossing(
+            |theta| {
+                let s = self.substep(before, theta * self.dt, engaged);
+                (g(&s), (s.v1 > s.v2) != engaged)
+            },
+            g(before),
+            g(after),
+        );
+        acc.substeps += iterations + 2;
         let mid = self.substep(before, theta * self.dt, engaged);
         let mut end = self.substep(&mid, (1.0 - theta) * self.dt, !engaged);
         end.t = after.t;
@@ -355,7 +335,7 @@ impl Stepper {
         let m = &self.modes[usize::from(engaged)];
         let (hd, q) = (0.5 * h, 0.25 * h * h);
         let t = from.t + h;
-        let (sin, cos) = (self.omega * t).sin_cos();
+        let (sin, cos) = crate::math::sin_cos(self.omega * t);
         let u1p = from.u1 + h * from.v1 + q * from.a1;
         let u2p = from.u2 + h * from.v2 + q * from.a2;
         let v1p = from.v1 + hd * from.a1;

@@ -71,7 +71,7 @@ impl Default for Settings {
             tolerance: 1e-9,
             max_periods: 5000,
             accelerate: true,
-            max_steps: 200_000_000,
+            max_steps: 50_000_000,
             warm_start: false,
         }
     }
@@ -100,6 +100,9 @@ fn resonance_factor(params: &Params) -> f64 {
 /// Fraction of the chatter bound the automatic time step stays under.
 pub const CHATTER_SAFETY: f64 = 0.5;
 
+/// The loosest steady-state tolerance accepted: looser would call a transient steady.
+pub const MAX_TOLERANCE: f64 = 1e-3;
+
 /// The largest number of steps per period accepted (about 2³¹).
 const MAX_STEPS_PER_PERIOD: f64 = 2.0e9;
 
@@ -126,20 +129,29 @@ impl Settings {
                 strict: false,
             });
         }
-        check("tolerance", self.tolerance, 0.0, true)
+        check("tolerance", self.tolerance, 0.0, true)?;
+        if self.tolerance > MAX_TOLERANCE {
+            return Err(Error::TooLarge {
+                name: "tolerance",
+                value: self.tolerance,
+                max: MAX_TOLERANCE,
+            });
+        }
+        Ok(())
     }
 
     /// The number of steps a period T = 2π/ω is divided into: from the requested dt, or
     /// automatically the most of [`AUTO_STEPS_PER_PERIOD`] per period of the load, as many per
     /// free period of mass 1, and what keeps dt under [`CHATTER_SAFETY`] times the chatter
-    /// bound of the penalty model.
+    /// bound of the penalty model (its version with damping,
+    /// [`Params::stable_step`]).
     pub fn steps_per_period(&self, params: &Params, omega: f64) -> Result<u64, Error> {
         let period = 2.0 * std::f64::consts::PI / omega;
         let steps = match self.dt {
             Some(dt) => (period / dt).ceil(),
             None => {
                 let bound = match self.model {
-                    Model::Penalty => params.chatter_bound(),
+                    Model::Penalty => params.stable_step(),
                     Model::Clutch => f64::INFINITY,
                 };
                 let per_period = AUTO_STEPS_PER_PERIOD as f64 * resonance_factor(params);

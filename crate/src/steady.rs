@@ -69,12 +69,17 @@ pub(crate) enum Jump {
     Impossible,
 }
 
+/// The scales of (u1, du1/dt, du2/dt) over a period: rms(du1/dt)/ω, rms(du1/dt), rms(du2/dt).
+fn component_scales(sums: &Integrals, period: f64, omega: f64) -> [f64; 3] {
+    let rms_v1 = (sums.v1_sq / period).sqrt();
+    let rms_v2 = (sums.v2_sq / period).sqrt();
+    [rms_v1 / omega, rms_v1, rms_v2]
+}
+
 /// The relative change of the periodic part between two boundaries, each component against
 /// its scale over the period (the rms of du1/dt and du2/dt, and rms(du1/dt)/ω for u1).
 fn relative_change(a: [f64; 3], b: [f64; 3], sums: &Integrals, period: f64, omega: f64) -> f64 {
-    let rms_v1 = (sums.v1_sq / period).sqrt();
-    let rms_v2 = (sums.v2_sq / period).sqrt();
-    let scale = [rms_v1 / omega, rms_v1, rms_v2];
+    let scale = component_scales(sums, period, omega);
     (0..3)
         .map(|i| {
             let d = (a[i] - b[i]).abs();
@@ -121,14 +126,18 @@ pub(crate) fn solve<P: Periodic>(
     let mut accelerate = settings.accelerate && settings.periods.is_none();
     let mut runs = Vec::new();
     let mut last_change = f64::INFINITY;
-    let mut jumped = false;
-    // Periods integrated only to build a Jacobian: they count as work done.
+    // The state a jump started from, kept until the period after it confirms the jump.
+    let mut pre_jump: Option<P::State> = None;
+    // Periods integrated only to build a Jacobian count as work done, and so do the substeps
+    // of split steps: the budget bounds the work, not only the whole steps.
     let mut extra = 0u32;
+    let mut work = 0u64;
     for k in 1..=max_periods {
         let before = state;
         let mut sums = Integrals::default();
         runs.clear();
         integrator.period(&mut state, &mut sums, accelerate.then_some(&mut runs));
+        work += n + sums.substeps;
         let change = relative_change(
             integrator.periodic_part(&before),
             integrator.periodic_part(&state),
@@ -137,7 +146,8 @@ pub(crate) fn solve<P: Periodic>(
             omega,
         );
         let converged = change <= settings.tolerance;
-        if converged || k == max_periods || !change.is_finite() {
+        let out_of_work = work >= settings.max_steps && settings.periods.is_none();
+        if converged || k == max_periods || out_of_work || !change.is_finite() {
             let drift = integrator.u2(&state) - integrator.u2(&before);
             let mut c = Characteristics::from_period(
                 params,
@@ -148,33 +158,56 @@ pub(crate) fn solve<P: Periodic>(
                 n,
                 integrator.chatter_bound(),
             );
+            // A jump through a nearly singular Jacobian can land on a state that repeats only
+            // because it is absurdly large; the energy balance gives it away. Go back to where
+            // the jump started and continue with plain periods.
+            if let Some(origin) = pre_jump.filter(|_| converged && !out_of_work && k < max_periods)
+            {
+                if c.energy_residual.is_nan() || c.energy_residual.abs() > JUMP_RESIDUAL_LIMIT {
+                    state = origin;
+                    accelerate = false;
+                    pre_jump = None;
+                    continue;
+                }
+            }
             c.periods = k + extra;
             c.steps = u64::from(k + extra) * n;
             c.converged = converged;
             c.change = change;
             return Ok((c, state));
         }
+        pre_jump = None;
         if accelerate {
-            // A jump that did not reduce the change means the mode sequence is still moving
-            // (or the map is not contracting): continue with plain periods.
             // Plain periods shrink the change by about change/last_change each; where they
             // would reach the tolerance in no more periods than a jump costs, jumping is waste.
             let ratio = change / last_change;
-            let plain_periods = (settings.tolerance / change).ln() / ratio.ln();
+            let plain_periods =
+                crate::math::ln(settings.tolerance / change) / crate::math::ln(ratio);
             let cost = integrator.jump_cost();
             let worth_it = cost == 0 || (ratio < 1.0 && plain_periods > f64::from(cost + 1));
-            if jumped && change >= last_change {
-                accelerate = false;
-            } else if !worth_it {
-                jumped = false;
-            } else {
-                jumped = false;
+            if worth_it {
+                let origin = state;
                 match integrator.jump(&before, &mut state, &runs) {
                     Jump::Done { extra_periods } => {
-                        jumped = true;
                         extra += extra_periods;
+                        work += u64::from(extra_periods) * n;
+                        if plausible_jump(
+                            &integrator.periodic_part(&origin),
+                            &integrator.periodic_part(&state),
+                            &sums,
+                            period,
+                            omega,
+                        ) {
+                            pre_jump = Some(origin);
+                        } else {
+                            state = origin;
+                            accelerate = false;
+                        }
                     }
-                    Jump::Skipped { extra_periods } => extra += extra_periods,
+                    Jump::Skipped { extra_periods } => {
+                        extra += extra_periods;
+                        work += u64::from(extra_periods) * n;
+                    }
                     Jump::Impossible => accelerate = false,
                 }
             }
@@ -182,6 +215,27 @@ pub(crate) fn solve<P: Periodic>(
         last_change = change;
     }
     unreachable!("the loop returns at its last period")
+}
+
+/// The largest relative energy-balance residual accepted on the period that confirms a jump.
+const JUMP_RESIDUAL_LIMIT: f64 = 1e-3;
+
+/// How many times its scale over the period a jump may move any component of the state.
+const JUMP_LIMIT: f64 = 100.0;
+
+/// Whether a Newton jump from `from` to `to` stays within [`JUMP_LIMIT`] times the scale of
+/// each component (its rms over the period just integrated, or its own size if larger). Far
+/// larger jumps come from a nearly singular Jacobian, as when h2 ≈ 0 leaves mass 2 almost
+/// without relaxation.
+fn plausible_jump(
+    from: &[f64; 3],
+    to: &[f64; 3],
+    sums: &Integrals,
+    period: f64,
+    omega: f64,
+) -> bool {
+    let scale = component_scales(sums, period, omega);
+    (0..3).all(|i| (to[i] - from[i]).abs() <= JUMP_LIMIT * scale[i].max(from[i].abs()))
 }
 
 /// The penalty model as a period integrator.

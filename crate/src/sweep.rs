@@ -52,7 +52,10 @@ impl Grid {
                 i as f64 / (n - 1) as f64
             };
             if self.log {
-                (self.omega_min.ln() + f * (self.omega_max / self.omega_min).ln()).exp()
+                crate::math::exp(
+                    crate::math::ln(self.omega_min)
+                        + f * crate::math::ln(self.omega_max / self.omega_min),
+                )
             } else {
                 self.omega_min + f * (self.omega_max - self.omega_min)
             }
@@ -111,7 +114,14 @@ pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Res
             max_steps: left,
             ..*settings
         };
-        let (c, end) = characteristics_from(params, omega, &point, warm)?;
+        let (c, end) = characteristics_from(params, omega, &point, warm).map_err(|e| match e {
+            // The point saw only what was left of the budget; name the sweep's whole budget.
+            Error::StepBudget { needed, .. } => Error::StepBudget {
+                needed: needed + (settings.max_steps - left) as f64,
+                budget: settings.max_steps,
+            },
+            other => other,
+        })?;
         if settings.warm_start && c.converged {
             warm = Some(end);
         }

@@ -1,6 +1,7 @@
 //! The accuracy target: with the default (automatic) settings, v̄2, A_v and η lie within 1e-4
 //! relative of the converged answer (dt → 0, tight steady state) at every ω in [0.05, 5], for
 //! the paper's parameters and for other sensible ones.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::{paper, sensible};
 use vibromotor::{characteristics, Params, Settings};

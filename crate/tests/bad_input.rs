@@ -1,4 +1,5 @@
 //! Bad input gives typed errors carrying the numbers, and no input panics or hangs.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use proptest::prelude::*;
 use vibromotor::known::paper;
@@ -241,5 +242,22 @@ proptest! {
         let c = characteristics(&p, omega, &Settings::default()).unwrap();
         prop_assert!(c.mean_v2.is_finite() && c.a_v.is_finite() && c.eta.is_finite());
         prop_assert!(c.a_v > 0.0, "the drive always puts work in over a steady period: {}", c.a_v);
+    }
+}
+
+#[test]
+fn a_sweep_over_budget_names_the_whole_budget() {
+    let s = Settings {
+        max_steps: 30_000,
+        periods: Some(6),
+        ..Settings::default()
+    };
+    let omegas = [3.0, 3.0, 3.0, 3.0, 3.0, 3.0];
+    match sweep_omegas(&paper(), &omegas, &s) {
+        Err(Error::StepBudget { needed, budget }) => {
+            assert_eq!(budget, 30_000);
+            assert!(needed > 30_000.0, "{needed}");
+        }
+        other => panic!("expected a budget error, got {other:?}"),
     }
 }

@@ -1,4 +1,5 @@
 //! The command-line interface: records with the promised fields, one-line errors, exit code 2.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use std::process::Command;
 
@@ -60,7 +61,7 @@ fn csv_outputs_have_headers_and_rows() {
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(
         lines[0],
-        "omega,mean_v2,a_n,a_v,eta,periods,steps,converged,energy_residual"
+        "omega,mean_v2,a_n,a_v,eta,periods,steps,converged,energy_residual,dt_exceeds_chatter_bound"
     );
     assert_eq!(lines.len(), 5);
     let (code, out, _) = run(&[
@@ -90,4 +91,23 @@ fn invalid_arguments_give_one_line_naming_the_parameter_and_exit_2() {
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
         assert!(err.contains(name), "{err}");
     }
+}
+
+#[test]
+fn a_dt_over_the_chatter_bound_is_flagged_and_warned_about() {
+    let (code, out, err) = run(&[
+        "characteristics",
+        "--omega",
+        "1",
+        "--dt",
+        "0.05",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.lines().nth(1).unwrap().ends_with(",true"), "{out}");
+    assert!(err.contains("chatter bound"), "{err}");
+    let (_, out, err) = run(&["characteristics", "--omega", "1", "--format", "csv"]);
+    assert!(out.lines().nth(1).unwrap().ends_with(",false"));
+    assert!(err.is_empty(), "{err}");
 }

@@ -1,4 +1,5 @@
 //! The ideal one-way clutch is the λ → ∞ limit of the penalty model, approached as 1/λ.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::paper;
 use vibromotor::{characteristics, Model, Params, Settings};

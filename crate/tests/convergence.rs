@@ -1,4 +1,5 @@
 //! Newmark's second order, the energy balance, and steady-state detection.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::paper;
 use vibromotor::{characteristics, Characteristics, Params, Settings, SwitchRule};

@@ -1,4 +1,5 @@
 //! Known answers: with λ = 0 the masses decouple and both have closed-form steady states.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::{free_drift, free_oscillator_work, paper};
 use vibromotor::{characteristics, Params, Settings};

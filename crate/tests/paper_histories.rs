@@ -1,5 +1,6 @@
 //! The paper's two time histories (Fig. 1, ω = 0.1, and Fig. 2, ω = 3): facts that can be
 //! checked without the figures' pixels.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::paper;
 use vibromotor::{history, History, Settings};

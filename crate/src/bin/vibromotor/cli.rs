@@ -157,7 +157,7 @@ impl System {
     }
 }
 
-const FIELDS: [&str; 9] = [
+const FIELDS: [&str; 10] = [
     "omega",
     "mean_v2",
     "a_n",
@@ -167,10 +167,28 @@ const FIELDS: [&str; 9] = [
     "steps",
     "converged",
     "energy_residual",
+    "dt_exceeds_chatter_bound",
 ];
 
 /// One record per ω: the JSON carries every field of [`Characteristics`] (NaN as null).
+/// Records whose dt exceeded the chatter bound, or that did not reach steady state, are also
+/// named on stderr, since a number that looks fine on its own may not be.
 fn print_records(records: &[Characteristics], format: Format) -> String {
+    for c in records {
+        if c.dt_exceeds_chatter_bound {
+            eprintln!(
+                "vibromotor: warning: at omega = {}, dt = {} exceeds the chatter bound 2mu/(lambda(1+mu)) = {}; \
+                 the coupling may chatter (omit --dt for an automatic step)",
+                c.omega, c.dt, c.chatter_bound
+            );
+        }
+        if !c.converged {
+            eprintln!(
+                "vibromotor: warning: at omega = {}, no steady state after {} periods (change {:e})",
+                c.omega, c.periods, c.change
+            );
+        }
+    }
     if format == Format::Json {
         return serde_json::to_string_pretty(records).unwrap_or_default();
     }
@@ -178,7 +196,7 @@ fn print_records(records: &[Characteristics], format: Format) -> String {
     for c in records {
         let _ = write!(
             out,
-            "\n{:?},{:?},{:?},{:?},{:?},{},{},{},{:?}",
+            "\n{:?},{:?},{:?},{:?},{:?},{},{},{},{:?},{}",
             c.omega,
             c.mean_v2,
             c.a_n,
@@ -187,7 +205,8 @@ fn print_records(records: &[Characteristics], format: Format) -> String {
             c.periods,
             c.steps,
             c.converged,
-            c.energy_residual
+            c.energy_residual,
+            c.dt_exceeds_chatter_bound
         );
     }
     out
