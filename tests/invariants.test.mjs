@@ -81,16 +81,35 @@ test('the release build uses wasm-opt from node_modules, never a system one', ()
   assert.match(read('crate/Cargo.toml'), /\[package\.metadata\.wasm-pack\.profile\.release\]\s*\n(#.*\n)*wasm-opt = \[/);
 });
 
+/** The crates each dependency table of crate/Cargo.toml lists, by table name. */
+function dependencyTables(toml) {
+  const tables = {};
+  let current = null;
+  for (const line of toml.split('\n')) {
+    const header = line.match(/^\[(.+)\]\s*$/);
+    if (header) {
+      current = /dependencies$/.test(header[1]) ? header[1] : null;
+      if (current) tables[current] ??= [];
+    } else if (current) {
+      const dep = line.match(/^([A-Za-z0-9_-]+)\s*=/);
+      if (dep) tables[current].push(dep[1].replace(/-/g, '_'));
+    }
+  }
+  return tables;
+}
+
 test('native-only integration tests are gated off wasm32 (wasm-pack test compiles them all)', () => {
-  const cargo = read('crate/Cargo.toml');
-  const nativeOnly = [...cargo.matchAll(/\[target\.'cfg\(not\(target_arch = "wasm32"\)\)'\.(?:dev-)?dependencies\]\n([\s\S]*?)(?=\n\[|$)/g)]
-    .flatMap((m) => [...m[1].matchAll(/^([a-z0-9_-]+)\s*=/gm)].map((d) => d[1].replace(/-/g, '_')));
-  assert.ok(nativeOnly.length > 0);
+  const tables = dependencyTables(read('crate/Cargo.toml'));
+  const native = `target.'cfg(not(target_arch = "wasm32"))'`;
+  const wasm = `target.'cfg(target_arch = "wasm32")'`;
+  const onWasm = new Set([...(tables.dependencies ?? []), ...(tables['dev-dependencies'] ?? []), ...(tables[`${wasm}.dependencies`] ?? []), ...(tables[`${wasm}.dev-dependencies`] ?? [])]);
+  const nativeOnly = [...(tables[`${native}.dependencies`] ?? []), ...(tables[`${native}.dev-dependencies`] ?? [])].filter((d) => !onWasm.has(d));
+  assert.ok(nativeOnly.length > 0, 'expected some native-only dependencies (clap, proptest, criterion)');
   for (const p of rustFiles('crate/tests')) {
+    if (relative('crate/tests', p).includes('/')) continue; // modules of a test, not test targets
     const src = read(p);
     const uses = nativeOnly.filter((d) => new RegExp(`\\b${d}\\b`).test(code(src)));
     const gated = /^\s*#!\[cfg\(not\(target_arch = "wasm32"\)\)\]/m.test(src);
-    const isModule = relative('crate/tests', p).includes('/');
-    if (uses.length && !isModule) assert.ok(gated, `${p} uses ${uses.join(', ')} (native-only) without #![cfg(not(target_arch = "wasm32"))]`);
+    assert.ok(!uses.length || gated, `${p} uses ${uses.join(', ')} (native-only) without #![cfg(not(target_arch = "wasm32"))]`);
   }
 });
