@@ -54,6 +54,17 @@ struct Mode {
     i22: f64,
 }
 
+/// One whole step of one mode as the affine map it is: x' = A·x + load·sin ωt' + force, on
+/// x = (u1, du1/dt, d²u1/dt², du2/dt, d²u2/dt²). Written this way each new component is one
+/// short dot product of the old ones, so the step-to-step dependency chain is a multiply and
+/// three levels of additions instead of the four dependent stages of the textbook form.
+#[derive(Debug, Clone, Copy)]
+struct Affine {
+    a: [[f64; 5]; 5],
+    load: [f64; 5],
+    force: [f64; 5],
+}
+
 /// Sums, over the steps taken, of the trapezoidal-rule integrals the characteristics need.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Integrals {
@@ -125,6 +136,7 @@ pub struct Stepper {
     rot_sin: f64,
     rot_cos: f64,
     modes: [Mode; 2],
+    affine: [Affine; 2],
 }
 
 impl Stepper {
@@ -153,7 +165,7 @@ impl Stepper {
             }
         };
         let (rot_sin, rot_cos) = crate::math::sin_cos(omega * dt);
-        Self {
+        let mut stepper = Self {
             dt,
             omega,
             half_dt: dt / 2.0,
@@ -165,7 +177,25 @@ impl Stepper {
             rot_sin,
             rot_cos,
             modes: [mode(c), mode(c + c_hat)],
+            affine: [Affine {
+                a: [[0.0; 5]; 5],
+                load: [0.0; 5],
+                force: [0.0; 5],
+            }; 2],
+        };
+        for engaged in [false, true] {
+            let a = stepper.step_matrix(engaged, dt);
+            let m = &stepper.modes[usize::from(engaged)];
+            // The response of (u1, v1, a1, v2, a2) to the new load (amplitude·sin, f2).
+            let (q, hd) = (stepper.quarter_dt2, stepper.half_dt);
+            let per = |i1: f64, i2: f64| [q * i1, hd * i1, i1, hd * i2, i2];
+            stepper.affine[usize::from(engaged)] = Affine {
+                a: std::array::from_fn(|r| std::array::from_fn(|j| a[(r, j)])),
+                load: per(m.i11 * params.a, m.i21 * params.a),
+                force: per(m.i12 * params.f2, m.i22 * params.f2),
+            };
         }
+        stepper
     }
 
     /// The state at time `t` with the given displacements and velocities, its accelerations
@@ -196,36 +226,31 @@ impl Stepper {
         // A branch rather than an index keeps the coefficient loads off the step-to-step
         // dependency chain: the mode holds for hundreds of steps, so the branch predicts well.
         if engaged {
-            self.step_in(state, &self.modes[1]);
+            self.step_in(state, &self.affine[1]);
         } else {
-            self.step_in(state, &self.modes[0]);
+            self.step_in(state, &self.affine[0]);
         }
         engaged
     }
 
     #[inline(always)]
-    fn step_in(&self, state: &mut State, m: &Mode) {
-        let (dt, hd, q) = (self.dt, self.half_dt, self.quarter_dt2);
-        let u1p = state.u1 + dt * state.v1 + q * state.a1;
-        let u2p = state.u2 + dt * state.v2 + q * state.a2;
-        let v1p = state.v1 + hd * state.a1;
-        let v2p = state.v2 + hd * state.a2;
+    fn step_in(&self, state: &mut State, m: &Affine) {
         let sin = state.sin * self.rot_cos + state.cos * self.rot_sin;
         let cos = state.cos * self.rot_cos - state.sin * self.rot_sin;
-        // Grouped as a tree so that the sums do not form one long serial chain.
-        let r1 = (self.amplitude * sin - self.k11 * u1p) - (m.c11 * v1p + m.c12 * v2p);
-        let r2 = self.f2 - (m.c12 * v1p + m.c22 * v2p);
-        let a1 = m.i11 * r1 + m.i12 * r2;
-        let a2 = m.i21 * r1 + m.i22 * r2;
-        state.u1 = u1p + q * a1;
-        state.u2 = u2p + q * a2;
-        state.v1 = v1p + hd * a1;
-        state.v2 = v2p + hd * a2;
-        state.a1 = a1;
-        state.a2 = a2;
+        let x = [state.u1, state.v1, state.a1, state.v2, state.a2];
+        let row = |r: usize| {
+            let a = &m.a[r];
+            // Paired sums keep the additions in a shallow tree.
+            ((a[0] * x[0] + a[1] * x[1]) + (a[2] * x[2] + a[3] * x[3]))
+                + (a[4] * x[4] + (m.load[r] * sin + m.force[r]))
+        };
+        let (u1, v1, a1, v2, a2) = (row(0), row(1), row(2), row(3), row(4));
+        // u2 feeds nothing back, so it is advanced from the trapezoidal rule off the chain.
+        state.u2 += self.half_dt * (state.v2 + v2);
+        (state.u1, state.v1, state.a1, state.v2, state.a2) = (u1, v1, a1, v2, a2);
         state.sin = sin;
         state.cos = cos;
-        state.t += dt;
+        state.t += self.dt;
     }
 
     /// Takes `steps` steps, adding the trapezoidal-rule integrals of each step to `sums`.
