@@ -32,7 +32,9 @@ run_clippy() {
 }
 run_cargo() { cargo test --workspace; }
 run_wasm-node() { wasm-pack test --node crate; }
-run_wasm-chrome() { wasm-pack test --headless --chrome crate; }
+# The runner's Chromium gets the flags that keep it off the network (tests/webdriver.json);
+# without them it looks up Google's update and sync hosts.
+run_wasm-chrome() { WASM_BINDGEN_TEST_WEBDRIVER_JSON="$ROOT/tests/webdriver.json" wasm-pack test --headless --chrome crate; }
 run_build() {
   bash scripts/build.sh dist
   # The e2e tests compare the page's read-outs with the native engine's CLI.

@@ -40,6 +40,9 @@ export default defineConfig({
         '--disable-component-update',
         '--disable-sync',
         '--no-first-run',
+        // Even with the flags above Chromium looks up Google's update and sync hosts; resolve
+        // nothing but the loopback test server, so the tests send no traffic off this machine.
+        '--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1',
       ],
     },
   },
