@@ -146,3 +146,34 @@ test('the model select switches to the ideal clutch and to both overlaid', async
   await expect(page.locator('#out-overlay')).toContainText('η');
   expect(new URLSearchParams((await page.evaluate(() => location.hash)).slice(1)).get('model')).toBe('both');
 });
+
+test('every numeric field moves its slider, updates the URL, and ↺ resets it', async ({ page }) => {
+  await open(page);
+  await page.locator('#param-dt-auto').uncheck();
+  await page.locator('#param-same-h').uncheck();
+  const names = await page.locator('#controls input[type=range]').evaluateAll((els) => els.map((e) => e.id.replace(/^slider-/, '')));
+  expect(names.length).toBeGreaterThanOrEqual(16);
+  const hashValue = async (name) => page.evaluate((n) => new URLSearchParams(location.hash.slice(1)).get(n), name);
+  for (const name of names) {
+    const slider = page.locator(`#slider-${name}`);
+    const field = page.locator(`#param-${name}`);
+    const original = await field.inputValue();
+    const p0 = Number(await slider.inputValue());
+    // A value the slider can show exactly: the one it gives at another position.
+    const p1 = p0 > 500 ? p0 - 137 : p0 + 137;
+    await slider.fill(String(p1));
+    await expect(field).not.toHaveValue(original);
+    const value = await field.inputValue();
+    await page.locator(`#reset-${name}`).click();
+    await expect(field, `↺ resets ${name}`).toHaveValue(original);
+    await expect(slider).toHaveValue(String(p0));
+    // Typing that value puts the slider where it gave it (to ±1 position: the field shows the
+    // value rounded to 3 digits), and the value into the URL.
+    await field.fill(value);
+    await expect.poll(async () => Math.abs(Number(await slider.inputValue()) - p1), { message: `slider of ${name} follows its field` }).toBeLessThanOrEqual(1);
+    await expect.poll(() => hashValue(name), { message: `URL holds ${name}` }).toBe(value);
+    await expect(page.locator(`#msg-${name}`)).toHaveText('');
+    await page.locator(`#reset-${name}`).click();
+    await expect(field).toHaveValue(original);
+  }
+});
