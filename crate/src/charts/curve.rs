@@ -4,13 +4,12 @@
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, thin, tick_in, value, Theme, MARKER, OVERLAY,
-    PRIMARY,
+    backend, finite_runs, js_err, padded_range, simplify, tick_in, value, Canvas, PixelMap, Theme,
+    MARKER, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// Which characteristic a curve shows.
@@ -136,7 +135,7 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
 /// Draws the mesh, the curves and the marker into a chart whose ω axis is linear or
 /// logarithmic (`X`).
 fn draw_on<X>(
-    mut cc: ChartContext<'_, CanvasBackend, Cartesian2d<X, RangedCoordf64>>,
+    mut cc: ChartContext<'_, Canvas, Cartesian2d<X, RangedCoordf64>>,
     curve: &Curve,
     theme: Theme,
     (lo, hi): (f64, f64),
@@ -158,15 +157,21 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(js_err)?;
+    let map = PixelMap::new(
+        (lo, hi),
+        (y0, y1),
+        cc.plotting_area().get_pixel_range(),
+        curve.log_x,
+    );
     // The overlay goes on top, thinner, so that where the models agree both stay visible.
     for run in finite_runs(curve.omegas, curve.values) {
-        let run = thin(run, |p| cc.backend_coord(p));
+        let run = simplify(run, |p| map.px(p), TOLERANCE);
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(theme.px(2.5))))
             .map_err(js_err)?;
     }
     if let Some((o, _, _)) = curve.overlay {
         for run in finite_runs(curve.omegas, o) {
-            let run = thin(run, |p| cc.backend_coord(p));
+            let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(theme.px(1.5))))
                 .map_err(js_err)?;
         }

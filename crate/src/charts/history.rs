@@ -6,7 +6,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, thin, tick_in, Theme, ENGAGED, OVERLAY, PRIMARY,
+    backend, finite_runs, js_err, padded_range, simplify, tick_in, PixelMap, Theme, ENGAGED,
+    OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// A series sampled at times `t`.
@@ -122,14 +123,20 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
     // The overlay goes on top, thinner, so that where the models agree both stay visible;
     // the page's legend says which colour is which model.
     let (wide, narrow) = (theme.px(2.5), theme.px(1.5));
+    let map = PixelMap::new(
+        (from, to),
+        (y0, y1),
+        cc.plotting_area().get_pixel_range(),
+        false,
+    );
     for run in finite_runs(&p.t[pr.clone()], &p.y[pr]) {
-        let run = thin(run, |p| cc.backend_coord(p));
+        let run = simplify(run, |p| map.px(p), TOLERANCE);
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(wide)))
             .map_err(js_err)?;
     }
     if let (Some(o), Some(r)) = (chart.overlay, or) {
         for run in finite_runs(&o.t[r.clone()], &o.y[r]) {
-            let run = thin(run, |p| cc.backend_coord(p));
+            let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(narrow)))
                 .map_err(js_err)?;
         }

@@ -6,7 +6,10 @@ use plotters::prelude::*;
 use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
-use super::{backend, finite_runs, js_err, padded_range, tick_in, Theme, OVERLAY, PRIMARY};
+use super::{
+    backend, finite_runs, js_err, padded_range, simplify, tick_in, PixelMap, Theme, OVERLAY,
+    PRIMARY, TOLERANCE,
+};
 
 /// One model's trajectory in the phase plane.
 #[derive(Debug, Clone, Copy)]
@@ -86,9 +89,16 @@ pub fn draw(
         .draw()
         .map_err(js_err)?;
 
+    let map = PixelMap::new(
+        (x0, x1),
+        (y0, y1),
+        cc.plotting_area().get_pixel_range(),
+        false,
+    );
     // The pale runs first, then the bold orbits, so no transient covers an orbit.
     for (orbit, colour) in &orbits {
         for run in finite_runs(orbit.u1, orbit.v1) {
+            let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(
                 run,
                 colour.mix(0.3).stroke_width(theme.px(1.0)),
@@ -103,6 +113,7 @@ pub fn draw(
         let (u, v) = orbit.bold(period);
         let mut first = true;
         for run in finite_runs(u, v) {
+            let run = simplify(run, |p| map.px(p), TOLERANCE);
             let s = cc
                 .draw_series(LineSeries::new(run, colour.stroke_width(bold)))
                 .map_err(js_err)?;
