@@ -52,6 +52,7 @@ export const FLAGS = {
   dtAuto: true,
   sameH: true,
   window: 'all', // 'all' or a number of last periods
+  periodsAuto: true, // the time history's length chosen by the page (AUTO_HISTORY_STEPS)
   log: true,
   rule: 'located', // 'located' | 'stepstart'
 };
@@ -62,6 +63,14 @@ export const FLAGS = {
  * message (which says what to change).
  */
 export const MAIN_THREAD_STEPS = 5_000_000;
+
+/**
+ * Integration steps the automatic time history may take: its N is the control's default (20
+ * periods) where a period is cheap, fewer where one takes many steps (low ω), but never fewer
+ * than it took to reach the steady state plus one, so the steady motion always shows. 60 000
+ * steps take about a millisecond; a longer run is one edit of N away.
+ */
+export const AUTO_HISTORY_STEPS = 60_000;
 
 /** Points of the coarse curves shown while the refined ones compute. */
 export const COARSE_POINTS = 24;

@@ -9,7 +9,7 @@
  * previous state is pushed back and the engine's message is shown at the field.
  */
 import init, * as wasm from './pkg/vibromotor.js';
-import { CONTROLS, COARSE_POINTS, control } from './defs.js';
+import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, control } from './defs.js';
 import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash, pageCheck } from './state.js';
 import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
@@ -23,6 +23,8 @@ const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
 const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n', a_v: 'chart-a-v' };
 /** Fields whose change leaves the curves as they are (they depend on neither). */
 const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
+/** During a drag the URL hash is rewritten at most this often (ms). */
+const HASH_INTERVAL = 250;
 
 /**
  * The text of anything thrown: the engine throws Errors with its message; a panic in Rust
@@ -56,7 +58,23 @@ async function main() {
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
   let poolNotice = null; // why the curves are computed on the page, if they are
-  const dirty = { history: true, curves: true, hash: false };
+  // What the next frame redraws. The time histories and read-outs come first; the phase
+  // portrait, the schematic's data, the curves and the warnings follow in the frame after, so
+  // the frame that answers an edit stays short.
+  const dirty = { history: true, phase: true, readouts: true, curves: true, warnings: false, hash: false };
+
+  /**
+   * The periods of the time history: the state's N, or when automatic the default N, fewer
+   * where that would take over AUTO_HISTORY_STEPS steps, but at least the periods to the
+   * steady state plus one (see defs.js).
+   */
+  function historyPeriods(s, chars) {
+    if (!s.periodsAuto) return s.periods;
+    const most = control('periods').def;
+    const affordable = Math.max(1, Math.floor(AUTO_HISTORY_STEPS / Math.max(1, chars.steps_per_period)));
+    const steady = chars.converged ? Math.min(most, chars.periods + 1) : most;
+    return Math.min(most, Math.max(affordable, steady));
+  }
 
   /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
   function run(s) {
@@ -64,13 +82,14 @@ async function main() {
     sim.set_settings(settingsOf(s));
     sim.set_omega(s.omega);
     sim.set_overlay(s.model === 'both');
+    const chars = sim.characteristics();
+    const periods = historyPeriods(s, chars);
     const period = (2 * Math.PI) / s.omega;
     const width = $('chart-u1').width || 1000;
-    const shown = s.window === 'all' ? s.periods : Math.min(s.periods, Number(s.window));
-    const samples = Math.min(200000, Math.max(500, Math.ceil((2 * width * s.periods) / shown)));
-    const summary = sim.run_history(s.periods * period, samples);
-    const chars = sim.characteristics();
-    return { summary, chars, overlayChars: sim.overlay_characteristics() };
+    const shown = s.window === 'all' ? periods : Math.min(periods, Number(s.window));
+    const samples = Math.min(200000, Math.max(500, Math.ceil((2 * width * periods) / shown)));
+    const summary = sim.run_history(periods * period, samples);
+    return { summary, chars, overlayChars: sim.overlay_characteristics(), periods };
   }
 
   /** Validates one field of a candidate without running it; returns an error text or null. */
@@ -103,11 +122,9 @@ async function main() {
       }
       return messageOf(e);
     }
-    state = next;
+    state = next.periods === r.periods ? next : { ...next, periods: r.periods };
     result = r;
-    dirty.history = true;
-    dirty.curves = true;
-    dirty.hash = true;
+    for (const k of ['history', 'phase', 'readouts', 'curves', 'warnings', 'hash']) dirty[k] = true;
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
     refreshPanel();
     return null;
@@ -118,8 +135,51 @@ async function main() {
     return c ? `${c.sym} — ${c.label}` : name;
   };
 
+  // While a slider is dragged with the pointer, its input events are coalesced: the latest
+  // value waits for the next animation frame, so at most one history is computed per frame.
+  // Keys and typed values take effect at once, as before.
+  let dragging = false;
+  let pending = null; // { name, value } of a slider value that waits for the next frame
+  function flushPending() {
+    if (!pending) return;
+    const { name, value } = pending;
+    pending = null;
+    applyEdit(name, value, null);
+  }
+  document.addEventListener('pointerdown', (ev) => {
+    if (ev.target instanceof HTMLInputElement && ev.target.type === 'range') dragging = true;
+  });
+  for (const type of ['pointerup', 'pointercancel']) {
+    window.addEventListener(type, () => {
+      dragging = false;
+      flushPending();
+    });
+  }
+
+  // The page's own figure for the issue's "slider input → time histories redrawn": the
+  // main-thread time of the input handler(s) plus that of the next frame up to the histories
+  // drawn, as one performance measure per redraw. The wait for the frame in between (vsync,
+  // idle) is left out; the browser's compositing of the canvases after the frame is not in it.
+  const REDRAW_MEASURE = 'slider input → time histories redrawn (main-thread work)';
+  let editWork = null; // { start, ms } of the edits since the last history redraw
+  let frameStart = 0;
+  let measures = 0;
+
   /** A control's edit: a parsed number, null for text that is not one, undefined for Escape. */
   function onEdit(name, value, raw) {
+    const t0 = performance.now();
+    if (dragging && raw === null && value !== undefined) {
+      if (pending && pending.name !== name) flushPending();
+      pending = { name, value };
+    } else {
+      flushPending();
+      applyEdit(name, value, raw);
+    }
+    editWork ??= { start: t0, ms: 0 };
+    editWork.ms += performance.now() - t0;
+  }
+
+  function applyEdit(name, value, raw) {
     if (value === undefined) {
       panel.show(name, state[name]);
       panel.message(name, '');
@@ -130,6 +190,8 @@ async function main() {
       return;
     }
     const next = { ...state, [name]: value };
+    // A number of periods typed or slid is the user's choice, no longer the automatic one.
+    if (name === 'periods') next.periodsAuto = false;
     const changed = [name];
     if (state.sameH && (name === 'h1' || name === 'h2')) {
       const other = name === 'h1' ? 'h2' : 'h1';
@@ -151,6 +213,7 @@ async function main() {
 
   /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
   function applyState(next, changed) {
+    flushPending();
     const err = attempt(next, changed);
     refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
     dirty.warnings = true;
@@ -161,6 +224,7 @@ async function main() {
   const sameH = el('input', { type: 'checkbox', id: 'param-same-h' });
   const dtAuto = el('input', { type: 'checkbox', id: 'param-dt-auto' });
   const logX = el('input', { type: 'checkbox', id: 'param-omega-log' });
+  const periodsAuto = el('input', { type: 'checkbox', id: 'param-periods-auto' });
   const rule = el(
     'select',
     { id: 'param-switch-rule' },
@@ -169,11 +233,12 @@ async function main() {
   );
   const panel = buildControls($('controls'), defaults, {
     onEdit,
-    onReset: (name) => onEdit(name, defaults[name], null),
+    onReset: (name) => (name === 'periods' ? applyState({ ...state, periodsAuto: true }, ['periods']) : onEdit(name, defaults[name], null)),
     extras: {
       mass1: [el('label', { class: 'check' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
       numerics: [
         el('label', { class: 'check' }, dtAuto, ' automatic time step (recommended)'),
+        el('label', { class: 'check' }, periodsAuto, ` automatic N: ${control('periods').def} periods, fewer at low ω (at most ${AUTO_HISTORY_STEPS.toLocaleString('en')} steps, never short of the steady state)`),
         el('label', { class: 'select' }, 'Switching rule ', rule),
       ],
       sweep: [el('label', { class: 'check' }, logX, ' logarithmic ω axis and spacing')],
@@ -186,6 +251,7 @@ async function main() {
   });
   dtAuto.addEventListener('change', () => applyState({ ...state, dtAuto: dtAuto.checked }, ['dt']));
   logX.addEventListener('change', () => applyState({ ...state, log: logX.checked }, ['log']));
+  periodsAuto.addEventListener('change', () => applyState({ ...state, periodsAuto: periodsAuto.checked }, ['periods']));
   rule.addEventListener('change', () => applyState({ ...state, rule: rule.value }, ['rule']));
   $('param-model').addEventListener('change', (e) => applyState({ ...state, model: e.target.value }, ['model']));
   $('param-window').addEventListener('change', (e) => applyState({ ...state, window: e.target.value }, ['window']));
@@ -199,6 +265,7 @@ async function main() {
     sameH.checked = state.sameH;
     dtAuto.checked = state.dtAuto;
     logX.checked = state.log;
+    periodsAuto.checked = state.periodsAuto;
     rule.value = state.rule;
     $('param-model').value = state.model;
     $('param-window').value = String(state.window);
@@ -209,6 +276,7 @@ async function main() {
   function refreshPanel() {
     panel.enable('dt', !state.dtAuto);
     if (state.dtAuto && result) panel.show('dt', result.summary.dt);
+    if (state.periodsAuto) panel.show('periods', state.periods);
     rule.disabled = state.model === 'clutch';
     // The ideal clutch is the λ → ∞ limit: λ means nothing to it.
     panel.enable('lambda', state.model !== 'clutch');
@@ -233,6 +301,16 @@ async function main() {
 
   // The curves, computed by the worker pool.
   const box = $('box-eta');
+  let sweepUi = null; // the latest state of the curves' computation, not shown yet
+  const showSweepState = () => {
+    if (!sweepUi) return;
+    const { s, text, fraction } = sweepUi;
+    sweepUi = null;
+    setSweepState(s);
+    $('sweep-progress').value = fraction;
+    $('sweep-progress').hidden = s !== 'running';
+    $('sweep-text').textContent = text;
+  };
   const setSweepState = (s) => {
     box.dataset.sweepState = s;
     $('curves').dataset.sweepState = s;
@@ -242,12 +320,11 @@ async function main() {
     onResult: (c) => {
       curves = c;
       dirty.curves = true;
+      dirty.warnings = true;
     },
+    // Progress arrives with every chunk of every worker; the page shows the latest once a frame.
     onState: (s, text, fraction) => {
-      setSweepState(s);
-      $('sweep-progress').value = fraction;
-      $('sweep-progress').hidden = s !== 'running';
-      $('sweep-text').textContent = text;
+      sweepUi = { s, text, fraction };
     },
     onError: (message) => {
       sweepError = message;
@@ -284,7 +361,7 @@ async function main() {
     if (!location.hash || location.hash === '#') return;
     const { values, bad } = decodeHash(location.hash);
     let next = { ...defaults };
-    for (const k of ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window']) if (k in values) next[k] = values[k];
+    for (const k of ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto']) if (k in values) next[k] = values[k];
     for (const c of CONTROLS) {
       if (!(c.name in values)) continue;
       const cand = { ...next, [c.name]: values[c.name] };
@@ -311,11 +388,18 @@ async function main() {
 
   // Canvases: fit to their boxes now and whenever the layout changes.
   const allCanvases = [...document.querySelectorAll('canvas')];
+  let pixelRatio = 1; // device pixels of a history chart per CSS pixel, read when it is fitted
+  const measure = () => {
+    pixelRatio = $('chart-u1').width / Math.max(1, $('chart-u1').clientWidth);
+    cursorT = null;
+  };
   const refit = () => {
     if (allCanvases.map(fit).some(Boolean)) {
       dirty.history = true;
+      dirty.phase = true;
       dirty.curves = true;
       schematic.dirty = true;
+      measure();
     }
   };
   const schematic = new Schematic($('schematic'));
@@ -332,6 +416,7 @@ async function main() {
   });
   let plotExtent = null; // { left, right (device px), from, to } of the last history drawn
   let cursorT = null;
+  measure();
   function placeCursors(t) {
     const key = `${t}:${schematic.playing}`;
     if (key === cursorT || !plotExtent) return;
@@ -339,11 +424,11 @@ async function main() {
     const { left, right, from, to } = plotExtent;
     // At t = 0 before any playback the line would only double the y axis, so it waits.
     const inside = t >= from && t <= to && to > from && (t > 0 || schematic.playing);
-    const dpr = $('chart-u1').width / Math.max(1, $('chart-u1').clientWidth);
-    const x = (left + ((t - from) / (to - from)) * (right - left)) / dpr;
+    // No layout is read here: the ratio is measured when the canvases are fitted.
+    const left_ = `${(left + ((t - from) / (to - from)) * (right - left)) / pixelRatio}px`;
     for (const line of cursors) {
-      line.hidden = !inside;
-      line.style.left = `${x}px`;
+      if (line.hidden !== !inside) line.hidden = !inside;
+      if (inside && line.style.left !== left_) line.style.left = left_;
     }
   }
 
@@ -351,43 +436,88 @@ async function main() {
 
   wireExports({ sim, getState: () => state, getCurves: () => curves });
 
-  /** Draws what is marked dirty; called from the animation frame. */
-  function draw() {
+  let curvesKey = null; // what the curves were last drawn from
+  let hashAt = -Infinity;
+  let hashTimer = null;
+  const writeHash = () => {
+    clearTimeout(hashTimer);
+    hashTimer = null;
+    hashAt = performance.now();
+    history.replaceState(null, '', encodeHash(state));
+  };
+
+  /**
+   * Draws what is marked dirty; called from the animation frame. The time histories and the
+   * read-outs go first; when they were drawn, the rest waits for the next frame (unless
+   * `all`), so the frame that answers an edit does no more than it must.
+   */
+  function draw({ all = false } = {}) {
+    let answered = false;
     if (dirty.history && result) {
       dirty.history = false;
+      answered = true;
       const h = result.summary;
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
       const [left, right] = sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
       plotExtent = { left, right, from, to: h.t_end };
       cursorT = null;
-      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods of T = 2π/ω = ${fmt(period)}, time step ${fmt(h.dt)}, ${h.samples} samples shown`;
-      sim.draw_phase($('chart-phase'));
+      const how = state.periodsAuto ? ' (automatic N)' : '';
+      if (editWork) {
+        if (++measures > 10000) {
+          performance.clearMeasures(REDRAW_MEASURE);
+          measures = 1;
+        }
+        performance.measure(REDRAW_MEASURE, { start: editWork.start, duration: editWork.ms + (performance.now() - frameStart) });
+        editWork = null;
+      }
+      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods${how} of T = 2π/ω = ${fmt(period)}, time step ${fmt(h.dt)}, ${h.samples} samples shown`;
+    }
+    if (dirty.readouts && result) {
+      dirty.readouts = false;
       showReadouts(result, state);
+    }
+    // The URL follows in the same frame as the read-outs, except during a drag, when it is
+    // rewritten at most every HASH_INTERVAL ms (each rewrite is a same-document navigation).
+    if (dirty.hash) {
+      dirty.hash = false;
+      const wait = dragging ? HASH_INTERVAL - (performance.now() - hashAt) : 0;
+      if (wait <= 0) writeHash();
+      else hashTimer ??= setTimeout(writeHash, wait);
+    }
+    if (answered && !all) return; // frame() asks for the next frame anyway
+    if (dirty.phase && result) {
+      dirty.phase = false;
+      sim.draw_phase($('chart-phase'));
       schematic.setData(sim.history_series(), { omega: state.omega, a: state.a, f2: state.f2 });
-      dirty.warnings = true;
     }
     if (dirty.curves && result) {
       dirty.curves = false;
-      const empty = new Float64Array(0);
-      const c = curves;
-      for (const [kind, id] of Object.entries(CURVE_IDS)) {
-        sim.draw_curve($(id), kind, c ? c.omegas : empty, c ? c.primary[kind] : empty, c?.overlay ? c.overlay[kind] : empty, c ? c.log : state.log);
+      // The marker's values, the ω, the axis and the sweep: the curves change only with these.
+      const c = result.chars;
+      const o = result.overlayChars;
+      const key = JSON.stringify([state.omega, state.log, state.model, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta]);
+      const size = Object.values(CURVE_IDS).map((id) => `${$(id).width}x${$(id).height}`).join();
+      if (key !== curvesKey?.key || curves !== curvesKey?.curves || size !== curvesKey?.size) {
+        curvesKey = { key, curves, size };
+        const empty = new Float64Array(0);
+        const cv = curves;
+        for (const [kind, id] of Object.entries(CURVE_IDS)) {
+          sim.draw_curve($(id), kind, cv ? cv.omegas : empty, cv ? cv.primary[kind] : empty, cv?.overlay ? cv.overlay[kind] : empty, cv ? cv.log : state.log);
+        }
       }
-      dirty.warnings = true;
     }
+    showSweepState();
     if (dirty.warnings && result) {
       dirty.warnings = false;
       showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, fixes });
     }
-    if (dirty.hash) {
-      dirty.hash = false;
-      history.replaceState(null, '', encodeHash(state));
-    }
   }
 
   function frame(now) {
+    frameStart = performance.now();
     try {
+      flushPending();
       draw();
     } catch (e) {
       fatal(`Drawing failed: ${messageOf(e)}`);
@@ -402,7 +532,7 @@ async function main() {
   restoreFromHash();
   if (!result) attempt({ ...state }, ['mu']);
   syncAll();
-  draw();
+  draw({ all: true });
   document.body.dataset.ready = '1';
   requestAnimationFrame(frame);
 }

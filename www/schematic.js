@@ -161,9 +161,11 @@ export class Schematic {
   draw() {
     const c = this.canvas;
     const ctx = c.getContext('2d');
-    const dpr = c.width / Math.max(1, c.clientWidth);
-    const W = c.clientWidth;
-    const H = c.clientHeight;
+    // The page sizes the pixel buffer to the CSS box times devicePixelRatio (wiring.js fit), so
+    // the CSS size follows from it without reading the layout, which would force one mid-frame.
+    const dpr = window.devicePixelRatio || 1;
+    const W = c.width / dpr;
+    const H = c.height / dpr;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, W, H);
     ctx.fillStyle = '#fff';

@@ -58,6 +58,7 @@ export function encodeHash(s) {
   q.set('model', s.model);
   q.set('dt-auto', s.dtAuto ? '1' : '0');
   q.set('same-h', s.sameH ? '1' : '0');
+  q.set('periods-auto', s.periodsAuto ? '1' : '0');
   q.set('window', String(s.window));
   q.set('log', s.log ? '1' : '0');
   q.set('rule', s.rule);
@@ -97,6 +98,9 @@ export function decodeHash(hash) {
   bool('dt-auto', 'dtAuto');
   bool('same-h', 'sameH');
   bool('log', 'log');
+  bool('periods-auto', 'periodsAuto');
+  // A link from before the automatic length names its N: that N is then the user's choice.
+  if (q.has('periods') && !q.has('periods-auto')) values.periodsAuto = false;
   if (q.has('window')) {
     const raw = q.get('window');
     const k = parseNumber(raw);
@@ -104,7 +108,7 @@ export function decodeHash(hash) {
     else if (k !== null && k > 0) values.window = String(k);
     else bad.push({ name: 'window', raw, reason: "expected 'all' or a number of periods" });
   }
-  const known = new Set([...CONTROLS.map((c) => c.name), 'model', 'rule', 'dt-auto', 'same-h', 'log', 'window']);
+  const known = new Set([...CONTROLS.map((c) => c.name), 'model', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto']);
   for (const key of q.keys()) {
     if (!known.has(key)) bad.push({ name: key, raw: q.get(key), reason: 'unknown field, ignored' });
   }
