@@ -135,26 +135,14 @@ async function main() {
     return c ? `${c.sym} — ${c.label}` : name;
   };
 
-  // While a slider is dragged with the pointer, its input events are coalesced: the latest
-  // value waits for the next animation frame, so at most one history is computed per frame.
-  // Keys and typed values take effect at once, as before.
+  // Whether a slider is being dragged with the pointer: the URL is then rewritten less often.
+  // (The browser already delivers a pointer drag's input events at most once a frame, so the
+  // edit itself needs no coalescing here, and the frame callback keeps to drawing.)
   let dragging = false;
-  let pending = null; // { name, value } of a slider value that waits for the next frame
-  function flushPending() {
-    if (!pending) return;
-    const { name, value } = pending;
-    pending = null;
-    applyEdit(name, value, null);
-  }
   document.addEventListener('pointerdown', (ev) => {
     if (ev.target instanceof HTMLInputElement && ev.target.type === 'range') dragging = true;
   });
-  for (const type of ['pointerup', 'pointercancel']) {
-    window.addEventListener(type, () => {
-      dragging = false;
-      flushPending();
-    });
-  }
+  for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => (dragging = false));
 
   // The page's own figure for the issue's "slider input → time histories redrawn": the
   // main-thread time of the input handler(s) plus that of the next frame up to the histories
@@ -168,13 +156,7 @@ async function main() {
   /** A control's edit: a parsed number, null for text that is not one, undefined for Escape. */
   function onEdit(name, value, raw) {
     const t0 = performance.now();
-    if (dragging && raw === null && value !== undefined) {
-      if (pending && pending.name !== name) flushPending();
-      pending = { name, value };
-    } else {
-      flushPending();
-      applyEdit(name, value, raw);
-    }
+    applyEdit(name, value, raw);
     editWork ??= { start: t0, ms: 0 };
     editWork.ms += performance.now() - t0;
   }
@@ -213,7 +195,6 @@ async function main() {
 
   /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
   function applyState(next, changed) {
-    flushPending();
     const err = attempt(next, changed);
     refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
     dirty.warnings = true;
@@ -517,7 +498,6 @@ async function main() {
   function frame(now) {
     frameStart = performance.now();
     try {
-      flushPending();
       draw();
     } catch (e) {
       fatal(`Drawing failed: ${messageOf(e)}`);
