@@ -61,7 +61,7 @@ async function openCold(browser, url) {
  * thread: the input handler, then the next animation frame's callbacks and its style, layout
  * and paint (up to a message posted from a frame callback registered after the page's). The
  * wait for the frame itself (vsync) is left out. The page's own performance measures of the
- * history redraw are preferred where it makes them.
+ * history redraw are collected too, and both figures are reported.
  */
 async function dragSlider(page, inputs, gap) {
   return page.evaluate(
@@ -145,17 +145,20 @@ export async function measurePage(browser, url, { loads = 5, inputs = 60, gap = 
     const byName = new Map();
     for (const m of drag.measures) byName.set(m.name, [...(byName.get(m.name) ?? []), m.duration]);
     const [name, durations] = [...byName].sort((a, b) => b[1].length - a[1].length)[0] ?? [];
-    const values = durations ?? drag.latencies;
-    out.redraw = {
-      median: quantile(values, 0.5),
-      p90: quantile(values, 0.9),
-      count: values.length,
-      control: drag.control,
-      method: name ? `page measure "${name}"` : 'input handler, frame callbacks, style/layout/paint',
+    const stats = (values) => ({ median: quantile(values, 0.5), p90: quantile(values, 0.9), count: values.length, control: drag.control });
+    // The benchmark's own figure, always: the input handler, then the next frame's callbacks
+    // and its style, layout and paint (which, in headless Chromium without a GPU, includes
+    // rasterising every changed canvas on the main thread).
+    out.redrawFrame = {
+      ...stats(drag.latencies),
+      method: 'input handler, frame callbacks, style/layout/paint',
       handler: quantile(drag.syncs, 0.5),
       frame: quantile(drag.frames, 0.5),
       paint: quantile(drag.paints, 0.5),
     };
+    // The issue's wording, "slider input → time histories redrawn (performance marks)": the
+    // page's own measure, where it makes one.
+    out.redraw = name ? { ...stats(durations), method: `page measure "${name}"` } : out.redrawFrame;
     const longtasks = await page.evaluate(() => window.__bench.longtasks);
     if (longtasks === null) {
       out.longtaskNote = 'no longtask observer in this browser';

@@ -205,8 +205,11 @@ async function main() {
     ['steps, wasm / baseline', `${(h.oursSteps / 1e6).toFixed(2)} M / ${(h.baselineSteps / 1e6).toFixed(2)} M`, '', ''],
     ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],
     ['slider input → history redraw (median)', p.redraw ? `${fmt.ms(p.redraw.median)} (p90 ${fmt.ms(p.redraw.p90)}, ${p.redraw.count} inputs on ${p.redraw.control}; ${p.redraw.method})` : `n/a (${p.redrawNote})`, '≤ 8 ms', verdict(p.redraw ? p.redraw.median <= 8 : undefined)],
-    ...(p.redraw && p.redraw.handler !== undefined
-      ? [['  of which handler / frame callbacks / paint', `${fmt.ms(p.redraw.handler)} / ${fmt.ms(p.redraw.frame)} / ${fmt.ms(p.redraw.paint)} (medians each)`, '', '']]
+    ...(p.redrawFrame && p.redrawFrame !== p.redraw
+      ? [['  the same, up to the end of the frame (median)', `${fmt.ms(p.redrawFrame.median)} (p90 ${fmt.ms(p.redrawFrame.p90)}; ${p.redrawFrame.method})`, '(≤ 8 ms)', verdict(p.redrawFrame.median <= 8)]]
+      : []),
+    ...(p.redrawFrame
+      ? [['  of which handler / frame callbacks / paint', `${fmt.ms(p.redrawFrame.handler)} / ${fmt.ms(p.redrawFrame.frame)} / ${fmt.ms(p.redrawFrame.paint)} (medians each)`, '', '']]
       : []),
     ['longest main-thread task during sweeps', p.longtask ? `${p.longtask.count ? fmt.ms(p.longtask.longest) : 'none over 50 ms'} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each restarting the sweep)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
