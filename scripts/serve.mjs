@@ -94,7 +94,8 @@ server.on("error", (e) => {
 });
 
 server.listen(port, host, () => {
-  console.log(`Serving ${root} at http://localhost:${port}/  (Ctrl+C to stop)`);
+  // --port 0 takes any free port; print the one bound.
+  console.log(`Serving ${root} at http://localhost:${server.address().port}/  (Ctrl+C to stop)`);
 });
 
 for (const signal of ["SIGINT", "SIGTERM"]) process.on(signal, () => process.exit(0));

@@ -43,6 +43,18 @@ run_build() {
 run_e2e() {
   [ -f dist/www/pkg/vibromotor_bg.wasm ] || die "no release build in dist/: run scripts/test.sh build first"
   [ -x target/release/vibromotor ] || die "no target/release/vibromotor: run scripts/test.sh build first"
+  # A free port unless one is given, so a server left on the default cannot break the run.
+  if [ -z "${E2E_PORT:-}" ]; then
+    E2E_PORT="$(node -e '
+      const net = require("net");
+      const probe = (port, otherwise) => {
+        const s = net.createServer();
+        s.once("error", otherwise);
+        s.listen(port, "127.0.0.1", () => { console.log(s.address().port); s.close(); });
+      };
+      probe(8765, () => probe(0, (e) => { throw e; }));')"
+    export E2E_PORT
+  fi
   playwright test -c tests/playwright.config.mjs
 }
 

@@ -71,11 +71,13 @@ test('dist/ is self-contained: a copy in a sub-folder of another host works as i
   const { spawn } = await import('node:child_process');
   const host = mkdtempSync(`${tmpdir()}/vibromotor-host-`);
   cpSync(`${ROOT}/dist`, `${host}/some/sub/path`, { recursive: true });
-  const port = Number(process.env.E2E_PORT ?? 8765) + 1;
-  const server = spawn(process.execPath, [`${ROOT}/scripts/serve.mjs`, '--dir', host, '--port', String(port)], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const server = spawn(process.execPath, [`${ROOT}/scripts/serve.mjs`, '--dir', host, '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
   try {
-    await new Promise((ok, fail) => {
-      server.stdout.on('data', (d) => String(d).includes('Serving') && ok());
+    const port = await new Promise((ok, fail) => {
+      server.stdout.on('data', (d) => {
+        const m = String(d).match(/localhost:(\d+)\//);
+        if (m) ok(Number(m[1]));
+      });
       server.on('exit', (code) => fail(new Error(`serve.mjs exited with ${code}`)));
     });
     await page.goto(`http://127.0.0.1:${port}/some/sub/path/index.html`);
