@@ -137,6 +137,9 @@ pub struct Stepper {
     rot_cos: f64,
     modes: [Mode; 2],
     affine: [Affine; 2],
+    /// Whether the free mode's affine map has exact zeros wherever the masses would interact
+    /// (always, for valid parameters), so that [`Stepper::step_free`] may skip them.
+    free_decoupled: bool,
 }
 
 impl Stepper {
@@ -182,6 +185,7 @@ impl Stepper {
                 load: [0.0; 5],
                 force: [0.0; 5],
             }; 2],
+            free_decoupled: false,
         };
         for engaged in [false, true] {
             let a = stepper.step_matrix(engaged, dt);
@@ -195,6 +199,10 @@ impl Stepper {
                 force: per(m.i12 * params.f2, m.i22 * params.f2),
             };
         }
+        let free = &stepper.affine[0];
+        stepper.free_decoupled = (0..3)
+            .all(|r| free.a[r][3] == 0.0 && free.a[r][4] == 0.0 && free.force[r] == 0.0)
+            && (3..5).all(|r| free.a[r][..3].iter().all(|&v| v == 0.0) && free.load[r] == 0.0);
         stepper
     }
 
@@ -227,10 +235,37 @@ impl Stepper {
         // dependency chain: the mode holds for hundreds of steps, so the branch predicts well.
         if engaged {
             self.step_in(state, &self.affine[1]);
+        } else if self.free_decoupled {
+            self.step_free(state, &self.affine[0]);
         } else {
             self.step_in(state, &self.affine[0]);
         }
         engaged
+    }
+
+    /// The free mode's step, the masses apart: mass 1's rows of the affine map do not involve
+    /// mass 2 nor f2, and mass 2's do not involve mass 1 nor the load, so their terms are exact
+    /// zeros. Leaving them out halves the arithmetic and gives the same bits as
+    /// [`step_in`](Self::step_in), whose sums it keeps in the same order.
+    #[inline(always)]
+    fn step_free(&self, state: &mut State, m: &Affine) {
+        let sin = state.sin * self.rot_cos + state.cos * self.rot_sin;
+        let cos = state.cos * self.rot_cos - state.sin * self.rot_sin;
+        let (x0, x1, x2, x3, x4) = (state.u1, state.v1, state.a1, state.v2, state.a2);
+        let mass1 = |r: usize| {
+            let a = &m.a[r];
+            ((a[0] * x0 + a[1] * x1) + a[2] * x2) + m.load[r] * sin
+        };
+        let mass2 = |r: usize| {
+            let a = &m.a[r];
+            a[3] * x3 + (a[4] * x4 + m.force[r])
+        };
+        let (u1, v1, a1, v2, a2) = (mass1(0), mass1(1), mass1(2), mass2(3), mass2(4));
+        state.u2 += self.half_dt * (state.v2 + v2);
+        (state.u1, state.v1, state.a1, state.v2, state.a2) = (u1, v1, a1, v2, a2);
+        state.sin = sin;
+        state.cos = cos;
+        state.t += self.dt;
     }
 
     #[inline(always)]
