@@ -42,6 +42,8 @@ const CHROMIUM_ARGS = [
   '--disable-component-update',
   '--disable-sync',
   '--no-first-run',
+  // Resolve only the loopback server: Chromium otherwise looks up update and sync hosts.
+  '--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1',
 ];
 
 function option(name, fallback) {
