@@ -23,6 +23,7 @@ import { gzipSync } from 'node:zlib';
 
 import { serve } from './serve.mjs';
 import { measurePage } from './page.mjs';
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/chromium.mjs';
 
 /** The tree to serve: this repository, or $BENCH_ROOT (a copy with another build). */
 const ROOT = process.env.BENCH_ROOT ?? join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -33,18 +34,6 @@ const ROOT = process.env.BENCH_ROOT ?? join(dirname(fileURLToPath(import.meta.ur
 const PAGE_ROOT = existsSync(join(ROOT, 'dist', 'index.html')) ? join(ROOT, 'dist') : ROOT;
 const WASM = join(PAGE_ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
 
-/** The flags TOOLCHAIN.md found to work for Debian's Chromium here. */
-const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--headless',
-  '--disable-gpu',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  // Resolve only the loopback server: Chromium otherwise looks up update and sync hosts.
-  '--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1',
-];
 
 function option(name, fallback) {
   const i = process.argv.indexOf(`--${name}`);
@@ -176,7 +165,7 @@ async function main() {
   const pageServer = PAGE_ROOT === ROOT ? server : await serve(PAGE_ROOT);
   const pageUrl = `http://127.0.0.1:${pageServer.address().port}/index.html`;
   const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    executablePath: CHROMIUM_PATH,
     args: CHROMIUM_ARGS,
   });
   let h;

@@ -260,12 +260,12 @@ impl Stepper {
             let a = &m.a[r];
             a[3] * x3 + (a[4] * x4 + m.force[r])
         };
-        let (u1, v1, a1, v2, a2) = (mass1(0), mass1(1), mass1(2), mass2(3), mass2(4));
-        state.u2 += self.half_dt * (state.v2 + v2);
-        (state.u1, state.v1, state.a1, state.v2, state.a2) = (u1, v1, a1, v2, a2);
-        state.sin = sin;
-        state.cos = cos;
-        state.t += self.dt;
+        self.commit(
+            state,
+            [mass1(0), mass1(1), mass1(2), mass2(3), mass2(4)],
+            sin,
+            cos,
+        );
     }
 
     #[inline(always)]
@@ -279,10 +279,15 @@ impl Stepper {
             ((a[0] * x[0] + a[1] * x[1]) + (a[2] * x[2] + a[3] * x[3]))
                 + (a[4] * x[4] + (m.load[r] * sin + m.force[r]))
         };
-        let (u1, v1, a1, v2, a2) = (row(0), row(1), row(2), row(3), row(4));
+        self.commit(state, [row(0), row(1), row(2), row(3), row(4)], sin, cos);
+    }
+
+    /// Stores a step's new (u1, v1, a1, v2, a2) and load phase, and advances u2 and t.
+    #[inline(always)]
+    fn commit(&self, state: &mut State, x: [f64; 5], sin: f64, cos: f64) {
         // u2 feeds nothing back, so it is advanced from the trapezoidal rule off the chain.
-        state.u2 += self.half_dt * (state.v2 + v2);
-        (state.u1, state.v1, state.a1, state.v2, state.a2) = (u1, v1, a1, v2, a2);
+        state.u2 += self.half_dt * (state.v2 + x[3]);
+        (state.u1, state.v1, state.a1, state.v2, state.a2) = (x[0], x[1], x[2], x[3], x[4]);
         state.sin = sin;
         state.cos = cos;
         state.t += self.dt;
