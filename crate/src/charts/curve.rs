@@ -8,8 +8,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, simplify, tick_in, value, Canvas, PixelMap, Theme,
-    MARKER, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Canvas, PixelMap,
+    Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// Which characteristic a curve shows.
@@ -145,18 +145,13 @@ where
     X: AsRangedCoord<CoordDescType = X, Value = f64>,
 {
     let (y0, y1) = (cc.y_range().start, cc.y_range().end);
-    cc.configure_mesh()
-        .x_desc("ω (excitation frequency)")
-        .y_desc(curve.kind.symbol())
-        .label_style(theme.font(14.0))
-        .axis_desc_style(theme.font(15.0))
-        .x_labels(8)
-        .y_labels(6)
-        .x_label_formatter(&|v| tick_in(*v, hi - lo))
-        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(js_err)?;
+    draw_mesh(
+        &mut cc,
+        &theme,
+        ("ω (excitation frequency)", curve.kind.symbol()),
+        (8, 6),
+        (hi - lo, y1 - y0),
+    )?;
     let map = PixelMap::new(
         (lo, hi),
         (y0, y1),

@@ -6,7 +6,7 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, simplify, tick_in, PixelMap, Theme, ENGAGED,
+    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, PixelMap, Theme, ENGAGED,
     OVERLAY, PRIMARY, TOLERANCE,
 };
 
@@ -107,18 +107,13 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
     )
     .map_err(js_err)?;
 
-    cc.configure_mesh()
-        .x_desc("t")
-        .y_desc(chart.y_desc)
-        .label_style(theme.font(14.0))
-        .axis_desc_style(theme.font(15.0))
-        .x_labels(8)
-        .y_labels(5)
-        .x_label_formatter(&|v| tick_in(*v, to - from))
-        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(js_err)?;
+    draw_mesh(
+        &mut cc,
+        &theme,
+        ("t", chart.y_desc),
+        (8, 5),
+        (to - from, y1 - y0),
+    )?;
 
     // The overlay goes on top, thinner, so that where the models agree both stay visible;
     // the page's legend says which colour is which model.

@@ -78,6 +78,32 @@ impl Theme {
     }
 }
 
+/// Draws the mesh every chart here shares: the axis captions, `labels` ticks per axis, tick
+/// labels with as many digits as the axis spans need, and light grid lines.
+pub fn draw_mesh<X>(
+    cc: &mut ChartContext<'_, Canvas, Cartesian2d<X, plotters::coord::types::RangedCoordf64>>,
+    theme: &Theme,
+    (x_desc, y_desc): (&str, &str),
+    (x_labels, y_labels): (usize, usize),
+    (x_span, y_span): (f64, f64),
+) -> Result<(), JsValue>
+where
+    X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    cc.configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(theme.font(14.0))
+        .axis_desc_style(theme.font(15.0))
+        .x_labels(x_labels)
+        .y_labels(y_labels)
+        .x_label_formatter(&|v| tick_in(*v, x_span))
+        .y_label_formatter(&|v| tick_in(*v, y_span))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(js_err)
+}
+
 /// Turns any drawing error into a readable JavaScript error.
 pub fn js_err<E: std::fmt::Display>(e: E) -> JsValue {
     JsValue::from_str(&format!("drawing failed: {e}"))

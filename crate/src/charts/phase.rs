@@ -7,7 +7,7 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, finite_runs, js_err, padded_range, simplify, tick_in, PixelMap, Theme, OVERLAY,
+    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, PixelMap, Theme, OVERLAY,
     PRIMARY, TOLERANCE,
 };
 
@@ -76,18 +76,13 @@ pub fn draw(
         .y_label_area_size(theme.px(64.0))
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(js_err)?;
-    cc.configure_mesh()
-        .x_desc("u1 (displacement of mass 1)")
-        .y_desc("du1/dt (velocity of mass 1)")
-        .label_style(theme.font(14.0))
-        .axis_desc_style(theme.font(15.0))
-        .x_labels(6)
-        .y_labels(6)
-        .x_label_formatter(&|v| tick_in(*v, x1 - x0))
-        .y_label_formatter(&|v| tick_in(*v, y1 - y0))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(js_err)?;
+    draw_mesh(
+        &mut cc,
+        &theme,
+        ("u1 (displacement of mass 1)", "du1/dt (velocity of mass 1)"),
+        (6, 6),
+        (x1 - x0, y1 - y0),
+    )?;
 
     let map = PixelMap::new(
         (x0, x1),
