@@ -143,6 +143,15 @@ impl System {
         }
     }
 
+    /// The characteristics at each ω, one record each.
+    fn records(&self, omegas: &[f64]) -> Result<Vec<Characteristics>, vibromotor::Error> {
+        let (params, settings) = (self.params(), self.settings());
+        omegas
+            .iter()
+            .map(|&w| characteristics(&params, w, &settings))
+            .collect()
+    }
+
     fn settings(&self) -> Settings {
         let model = match self.model {
             ModelArg::Penalty => Model::Penalty,
@@ -218,14 +227,7 @@ fn run(cli: Cli) -> Result<String, vibromotor::Error> {
             omega,
             system,
             format,
-        } => {
-            let (params, settings) = (system.params(), system.settings());
-            let records = omega
-                .iter()
-                .map(|&w| characteristics(&params, w, &settings))
-                .collect::<Result<Vec<_>, _>>()?;
-            Ok(print_records(&records, format))
-        }
+        } => Ok(print_records(&system.records(&omega)?, format)),
         Command::Sweep {
             omega_min,
             omega_max,
@@ -234,19 +236,13 @@ fn run(cli: Cli) -> Result<String, vibromotor::Error> {
             system,
             format,
         } => {
-            let (params, settings) = (system.params(), system.settings());
             let grid = Grid {
                 omega_min,
                 omega_max,
                 points,
                 log,
             };
-            let records = grid
-                .omegas()?
-                .into_iter()
-                .map(|w| characteristics(&params, w, &settings))
-                .collect::<Result<Vec<_>, _>>()?;
-            Ok(print_records(&records, format))
+            Ok(print_records(&system.records(&grid.omegas()?)?, format))
         }
         Command::History {
             omega,
