@@ -98,6 +98,86 @@ impl Integrals {
     }
 }
 
+/// The trapezoidal rule over consecutive whole steps of one size, summed the cheap way: each
+/// step adds its end values once, and each unbroken stretch of steps adds half its first
+/// values and takes off half its last (h·Σ fᵢ − h/2·(f₀ − fₙ) is the rule). That halves the
+/// rule's arithmetic in the step loop; split steps are integrated piece by piece instead.
+#[derive(Debug, Clone, Copy)]
+struct Trapezoid {
+    half: f64,
+    /// Σ of (v1·sin, v1², v2², w²) at the ends of whole steps, w² only where engaged.
+    ends: [f64; 4],
+    /// Σ of the ±½-weighted stretch ends, in the same order.
+    edges: [f64; 4],
+    engaged_steps: u64,
+}
+
+impl Trapezoid {
+    /// Starts the rule at `s`, the first stretch opening there.
+    #[inline(always)]
+    fn open(s: &State, half: f64) -> Self {
+        let mut rule = Self {
+            half,
+            ends: [0.0; 4],
+            edges: [0.0; 4],
+            engaged_steps: 0,
+        };
+        rule.reopen(s);
+        rule
+    }
+
+    /// Opens a stretch of whole steps at `s`.
+    #[inline(always)]
+    fn reopen(&mut self, s: &State) {
+        self.edges[0] += s.v1 * s.sin;
+        self.edges[1] += s.v1 * s.v1;
+        self.edges[2] += s.v2 * s.v2;
+    }
+
+    /// Closes the stretch of whole steps ending at `s`; `engaged_run` tells whether the steps
+    /// just before `s` were engaged ones, whose stretch of w² closes there too.
+    #[inline(always)]
+    fn close(&mut self, s: &State, engaged_run: bool) {
+        self.edges[0] -= s.v1 * s.sin;
+        self.edges[1] -= s.v1 * s.v1;
+        self.edges[2] -= s.v2 * s.v2;
+        if engaged_run {
+            let w = s.v1 - s.v2;
+            self.edges[3] -= w * w;
+        }
+    }
+
+    /// Adds the whole step from `a` to `b` in mode `engaged`; `engaged_run` tells whether the
+    /// step before it was a whole engaged step.
+    #[inline(always)]
+    fn add_step(&mut self, a: &State, b: &State, engaged: bool, engaged_run: bool) {
+        self.ends[0] += b.v1 * b.sin;
+        self.ends[1] += b.v1 * b.v1;
+        self.ends[2] += b.v2 * b.v2;
+        if engaged != engaged_run {
+            // A stretch of engaged steps opens or closes at a.
+            let w = a.v1 - a.v2;
+            self.edges[3] += if engaged { w * w } else { -(w * w) };
+        }
+        if engaged {
+            let w = b.v1 - b.v2;
+            self.ends[3] += w * w;
+            self.engaged_steps += 1;
+        }
+    }
+
+    /// Adds the rule's integrals to `sums`, the steps being `dt` long.
+    #[inline(always)]
+    fn finish(&self, sums: &mut Integrals, dt: f64) {
+        let rule = |k: usize| dt * self.ends[k] + self.half * self.edges[k];
+        sums.v1_sin += rule(0);
+        sums.v1_sq += rule(1);
+        sums.v2_sq += rule(2);
+        sums.w_sq_engaged += rule(3);
+        sums.engaged_time += dt * self.engaged_steps as f64;
+    }
+}
+
 /// A piece of a run, as the steady-state solver needs it to build the period map's Jacobian.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Segment {
@@ -310,15 +390,16 @@ impl Stepper {
         sums: &mut Integrals,
         mut segment: impl FnMut(Segment),
     ) {
-        let hd = self.half_dt;
         let mut run_mode = state.v1 > state.v2;
         let mut run_len = 0u64;
-        let mut acc = *sums;
+        let mut rule = Trapezoid::open(state, self.half_dt);
         for _ in 0..steps {
             let before = *state;
             let engaged = self.step(state);
             if LOCATED && (state.v1 > state.v2) != engaged {
-                let theta = self.split_step(&before, state, engaged, &mut acc);
+                rule.close(&before, run_len > 0 && run_mode);
+                let theta = self.split_step(&before, state, engaged, sums);
+                rule.reopen(state);
                 if run_len > 0 {
                     segment(Segment::Run {
                         engaged: run_mode,
@@ -329,7 +410,7 @@ impl Stepper {
                 segment(Segment::Split { engaged, theta });
                 continue;
             }
-            acc.add_piece(&before, state, hd, engaged);
+            let engaged_run = run_len > 0 && run_mode;
             if engaged != run_mode && run_len > 0 {
                 segment(Segment::Run {
                     engaged: run_mode,
@@ -337,16 +418,18 @@ impl Stepper {
                 });
                 run_len = 0;
             }
+            rule.add_step(&before, state, engaged, engaged_run);
             run_mode = engaged;
             run_len += 1;
         }
+        rule.close(state, run_len > 0 && run_mode);
+        rule.finish(sums, self.dt);
         if run_len > 0 {
             segment(Segment::Run {
                 engaged: run_mode,
                 steps: run_len,
             });
         }
-        *sums = acc;
     }
 
     /// Redoes the step from `before` as two substeps split where the relative velocity
