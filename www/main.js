@@ -23,8 +23,10 @@ const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
 const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n', a_v: 'chart-a-v' };
 /** Fields whose change leaves the curves as they are (they depend on neither). */
 const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
-/** During a drag the URL hash is rewritten at most this often (ms). */
+/** The URL hash is rewritten at most this often (ms); the last state always gets written. */
 const HASH_INTERVAL = 250;
+/** A running sweep's progress bar and text are updated at most this often (ms). */
+const PROGRESS_INTERVAL = 100;
 
 /**
  * The text of anything thrown: the engine throws Errors with its message; a panic in Rust
@@ -134,15 +136,6 @@ async function main() {
     const c = control(name);
     return c ? `${c.sym} — ${c.label}` : name;
   };
-
-  // Whether a slider is being dragged with the pointer: the URL is then rewritten less often.
-  // (The browser already delivers a pointer drag's input events at most once a frame, so the
-  // edit itself needs no coalescing here, and the frame callback keeps to drawing.)
-  let dragging = false;
-  document.addEventListener('pointerdown', (ev) => {
-    if (ev.target instanceof HTMLInputElement && ev.target.type === 'range') dragging = true;
-  });
-  for (const type of ['pointerup', 'pointercancel']) window.addEventListener(type, () => (dragging = false));
 
   // The page's own figure for the issue's "slider input → time histories redrawn": the
   // main-thread time of the input handler(s) plus that of the next frame up to the histories
@@ -283,9 +276,16 @@ async function main() {
   // The curves, computed by the worker pool.
   const box = $('box-eta');
   let sweepUi = null; // the latest state of the curves' computation, not shown yet
+  let sweepShown = { s: null, at: -Infinity };
   const showSweepState = () => {
     if (!sweepUi) return;
     const { s, text, fraction } = sweepUi;
+    // Progress within a running sweep is shown at most every PROGRESS_INTERVAL ms: any change
+    // to the page makes the browser re-composite every canvas, and the workers report far more
+    // often than the eye needs. A change of state (started, done, failed) shows at once.
+    const now = performance.now();
+    if (s === sweepShown.s && s === 'running' && now - sweepShown.at < PROGRESS_INTERVAL) return;
+    sweepShown = { s, at: now };
     sweepUi = null;
     setSweepState(s);
     $('sweep-progress').value = fraction;
@@ -426,6 +426,8 @@ async function main() {
     hashAt = performance.now();
     history.replaceState(null, '', encodeHash(state));
   };
+  // A rewrite still waiting when the page is left is done at once, so a reload restores it.
+  window.addEventListener('pagehide', () => hashTimer !== null && writeHash());
 
   /**
    * Draws what is marked dirty; called from the animation frame. The time histories and the
@@ -458,11 +460,12 @@ async function main() {
       dirty.readouts = false;
       showReadouts(result, state);
     }
-    // The URL follows in the same frame as the read-outs, except during a drag, when it is
-    // rewritten at most every HASH_INTERVAL ms (each rewrite is a same-document navigation).
+    // The URL follows the state, rewritten at most every HASH_INTERVAL ms: each rewrite is a
+    // same-document navigation of about a millisecond, which a drag or a held arrow key would
+    // otherwise pay on every input. The timer always writes the last state.
     if (dirty.hash) {
       dirty.hash = false;
-      const wait = dragging ? HASH_INTERVAL - (performance.now() - hashAt) : 0;
+      const wait = HASH_INTERVAL - (performance.now() - hashAt);
       if (wait <= 0) writeHash();
       else hashTimer ??= setTimeout(writeHash, wait);
     }

@@ -59,7 +59,7 @@ for (const [name, fx] of Object.entries(EFFECTS)) {
     const value = Number(await field.inputValue());
     expect(Number.isFinite(value), `#param-${name} shows a number`).toBe(true);
     await expect.poll(() => page.evaluate(() => location.hash), { message: 'the URL hash follows' }).not.toBe(hashBefore);
-    expect(new URLSearchParams((await page.evaluate(() => location.hash)).slice(1)).get(name)).toBe(String(value));
+    await expect.poll(() => page.evaluate((n) => new URLSearchParams(location.hash.slice(1)).get(n), name)).toBe(String(value));
 
     if (fx.readouts) await readoutsChange(page, outBefore, `read-outs change with ${name}`);
     if (fx.history) for (const id of fx.history === true ? HISTORY : fx.history) await canvasChanges(page, id, before[id]);
@@ -144,7 +144,7 @@ test('the model select switches to the ideal clutch and to both overlaid', async
   await page.locator('#param-model').selectOption('both');
   await expect(page.locator('#out-overlay')).toBeVisible();
   await expect(page.locator('#out-overlay')).toContainText('η');
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).slice(1)).get('model')).toBe('both');
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('model'))).toBe('both');
 });
 
 test('every numeric field moves its slider, updates the URL, and ↺ resets it', async ({ page }) => {

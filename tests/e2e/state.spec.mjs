@@ -47,6 +47,28 @@ test('the presets set the paper\'s values (13)-(14), and ω = 0.1 / 3 for Fig. 1
   expectAgreement(await readouts(page), native(omega));
 });
 
+test('a burst of slider inputs rewrites the URL sparingly and ends on the last value', async ({ page }) => {
+  await open(page);
+  const { writes, ms } = await page.evaluate(async () => {
+    window.__writes = 0;
+    const replace = history.replaceState.bind(history);
+    history.replaceState = (...args) => (window.__writes++, replace(...args));
+    const el = document.querySelector('#slider-mu');
+    const t0 = performance.now();
+    for (let i = 1; i <= 30; i++) {
+      el.value = String(400 + 10 * i);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise(requestAnimationFrame);
+    }
+    return { writes: window.__writes, ms: performance.now() - t0 };
+  });
+  // At most one rewrite per 250 ms, and one at the start.
+  expect(writes, `${writes} rewrites in ${ms.toFixed(0)} ms of 30 inputs`).toBeLessThanOrEqual(2 + Math.ceil(ms / 250));
+  expect(writes).toBeLessThan(30);
+  const last = await page.locator('#param-mu').inputValue();
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('mu'))).toBe(last);
+});
+
 test('the URL hash holds the state: a reload of the link restores it exactly', async ({ page, context }) => {
   await open(page);
   await page.locator('#param-same-h').uncheck();

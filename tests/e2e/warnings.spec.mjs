@@ -48,12 +48,12 @@ test('the switching rule and the history window change what they should', async 
   const after = await readoutsChange(page, before, 'read-outs change with the switching rule');
   // Both rules approximate the same motion: they differ by discretisation error only.
   expect(Math.abs(after['out-eta'] - before['out-eta']) / before['out-eta']).toBeLessThan(1e-2);
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).slice(1)).get('rule')).toBe('stepstart');
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('rule'))).toBe('stepstart');
 
   const u1 = await canvasInfo(page, 'chart-u1');
   const out = await readouts(page);
   await page.locator('#param-window').selectOption('1');
   await canvasChanges(page, 'chart-u1', u1);
   expect(await readouts(page)).toEqual(out);
-  expect(new URLSearchParams((await page.evaluate(() => location.hash)).slice(1)).get('window')).toBe('1');
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('window'))).toBe('1');
 });
