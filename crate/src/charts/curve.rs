@@ -8,8 +8,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Canvas, PixelMap,
-    Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Canvas,
+    Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// Which characteristic a curve shows.
@@ -207,22 +207,12 @@ where
     // Only the large efficiency chart carries a legend: on the small ones it would hide the
     // curves, and the page shows the colours' meaning above the charts.
     if let (Some((_, primary_name, overlay_name)), Kind::Eta) = (curve.overlay, curve.kind) {
-        let a = cc
-            .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-            .map_err(js_err)?;
-        a.label(primary_name)
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], PRIMARY.stroke_width(3)));
-        cc.draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
-            .map_err(js_err)?
-            .label(overlay_name)
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], OVERLAY.stroke_width(3)));
-        cc.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font(theme.font(13.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .draw()
-            .map_err(js_err)?;
+        draw_legend(
+            &cc.plotting_area().strip_coord_spec(),
+            Corner::LowerRight,
+            &theme.font(13.0),
+            &[(primary_name, PRIMARY), (overlay_name, OVERLAY)],
+        )?;
     }
     Ok(())
 }

@@ -72,9 +72,14 @@ impl Theme {
     }
 
     /// A font of `css` CSS pixels (15 % smaller on a narrow canvas).
+    ///
+    /// The family is given as `FontFamily::SansSerif`, not as the name "sans-serif": plotters
+    /// parses a name with `str::to_lowercase`, whose Unicode tables and code add 16 KB to the .wasm.
     pub fn font(&self, css: f64) -> TextStyle<'static> {
         let css = if self.compact { css * 0.85 } else { css };
-        ("sans-serif", css * self.scale).into_font().color(&INK)
+        (FontFamily::SansSerif, css * self.scale)
+            .into_font()
+            .color(&INK)
     }
 }
 
@@ -102,6 +107,62 @@ where
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(js_err)
+}
+
+/// Where a legend sits in the plotting area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Corner {
+    /// The upper right corner.
+    UpperRight,
+    /// The lower right corner.
+    LowerRight,
+}
+
+/// Draws a legend box in a corner of `area` (a chart's plotting area): one line of `font` per
+/// entry, each after a short line of its colour, on a translucent white box with a grey border.
+///
+/// The layout is plotters' own series-label layout (`configure_series_labels` with a 10-pixel
+/// margin and a 30-pixel legend area, the box 5 pixels from the edges), so the legend looks the
+/// same. It is drawn here because plotters' version builds a default font from the name
+/// "sans-serif" on every call, which pulls in `str::to_lowercase` and its Unicode tables (16 KB)
+/// into the .wasm, and is compiled once per coordinate type.
+pub fn draw_legend(
+    area: &DrawingArea<Canvas, plotters::coord::Shift>,
+    corner: Corner,
+    font: &TextStyle,
+    entries: &[(&str, RGBColor)],
+) -> Result<(), JsValue> {
+    const MARGIN: i32 = 10;
+    const LEGEND_AREA: i32 = 30;
+    let mut text = MultiLineText::<BackendCoord, &str>::new((0, 0), font);
+    for (label, _) in entries {
+        text.push_line(*label);
+    }
+    let (w, h) = text.estimate_dimension().map_err(js_err)?;
+    let (w, h) = (w + LEGEND_AREA + 2 * MARGIN, h + 2 * MARGIN);
+    let (area_w, area_h) = area.dim_in_pixel();
+    let x = area_w as i32 - w - 5;
+    let y = match corner {
+        Corner::UpperRight => 5,
+        Corner::LowerRight => area_h as i32 - h - 5,
+    };
+    text.relocate((x + LEGEND_AREA + MARGIN, y + MARGIN));
+    let corners = [(x, y), (x + w, y + h)];
+    area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
+        .map_err(js_err)?;
+    area.draw(&Rectangle::new(corners, RGBColor(180, 180, 180)))
+        .map_err(js_err)?;
+    area.draw(&text).map_err(js_err)?;
+    let lines = text.compute_line_layout().map_err(js_err)?;
+    for (((_, y0), (_, y1)), (_, colour)) in lines.into_iter().zip(entries) {
+        let (lx, ly) = (x + MARGIN, (y0 + y1) / 2);
+        area.draw(&PathElement::new(
+            [(lx, ly), (lx + 20, ly)],
+            Color::stroke_width(colour, 3),
+        ))
+        .map_err(js_err)?;
+    }
+    Ok(())
 }
 
 /// Turns any drawing error into a readable JavaScript error.

@@ -7,8 +7,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, PixelMap, Theme, OVERLAY,
-    PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, Corner, PixelMap,
+    Theme, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// One model's trajectory in the phase plane.
@@ -101,6 +101,8 @@ pub fn draw(
             .map_err(js_err)?;
         }
     }
+    // The legend names each model that has a bold line drawn, as plotters' series labels did.
+    let mut legend: Vec<(&str, RGBColor)> = Vec::new();
     for (k, (orbit, colour)) in orbits.iter().enumerate() {
         let colour = *colour;
         // The overlay goes on top, thinner, so that where the models agree both stay visible.
@@ -109,25 +111,21 @@ pub fn draw(
         let mut first = true;
         for run in finite_runs(u, v) {
             let run = simplify(run, |p| map.px(p), TOLERANCE);
-            let s = cc
-                .draw_series(LineSeries::new(run, colour.stroke_width(bold)))
+            cc.draw_series(LineSeries::new(run, colour.stroke_width(bold)))
                 .map_err(js_err)?;
-            if first && overlay.is_some() {
-                s.label(orbit.name).legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(3))
-                });
+            if first {
+                legend.push((orbit.name, colour));
             }
             first = false;
         }
     }
     if overlay.is_some() {
-        cc.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(theme.font(13.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .draw()
-            .map_err(js_err)?;
+        draw_legend(
+            &cc.plotting_area().strip_coord_spec(),
+            Corner::UpperRight,
+            &theme.font(13.0),
+            &legend,
+        )?;
     }
     root.present().map_err(js_err)
 }
