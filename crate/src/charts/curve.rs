@@ -1,15 +1,13 @@
 //! A characteristic of motion against ω, as in the paper's Fig. 3–6, with a marker at the
 //! current ω and its value printed.
 
-use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Canvas,
-    Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Axis,
+    Chart, Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// Which characteristic a curve shows.
@@ -120,30 +118,24 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
         .caption(curve.kind.title(), theme.font(17.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(70.0));
-    if curve.log_x {
-        let cc = builder
-            .build_cartesian_2d((lo..hi).log_scale(), y0..y1)
-            .map_err(js_err)?;
-        draw_on(cc, curve, theme, (lo, hi))?;
+    let axis = if curve.log_x {
+        Axis::log(lo..hi)
     } else {
-        let cc = builder.build_cartesian_2d(lo..hi, y0..y1).map_err(js_err)?;
-        draw_on(cc, curve, theme, (lo, hi))?;
-    }
+        Axis::linear(lo..hi)
+    };
+    let cc = builder.build_cartesian_2d(axis, y0..y1).map_err(js_err)?;
+    draw_on(cc, curve, theme, (lo, hi))?;
     root.present().map_err(js_err)
 }
 
 /// Draws the mesh, the curves and the marker into a chart whose ω axis is linear or
-/// logarithmic (`X`).
-fn draw_on<X>(
-    mut cc: ChartContext<'_, Canvas, Cartesian2d<X, RangedCoordf64>>,
+/// logarithmic.
+fn draw_on(
+    mut cc: Chart<'_>,
     curve: &Curve,
     theme: Theme,
     (lo, hi): (f64, f64),
-) -> Result<(), JsValue>
-where
-    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
-    X: AsRangedCoord<CoordDescType = X, Value = f64>,
-{
+) -> Result<(), JsValue> {
     let (y0, y1) = (cc.y_range().start, cc.y_range().end);
     draw_mesh(
         &mut cc,

@@ -6,8 +6,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, PixelMap, Theme, ENGAGED,
-    OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, Axis, PixelMap, Theme,
+    ENGAGED, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// A series sampled at times `t`.
@@ -95,7 +95,7 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
         .caption(chart.title, theme.font(17.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
-        .build_cartesian_2d(from..to, y0..y1)
+        .build_cartesian_2d(Axis::linear(from..to), y0..y1)
         .map_err(js_err)?;
 
     // The shading goes first so the curves stay on top of it.

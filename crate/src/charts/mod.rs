@@ -15,6 +15,9 @@ pub mod phase;
 use std::cell::RefCell;
 use std::collections::HashMap;
 
+use plotters::coord::combinators::LogCoord;
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::RGBColor;
 use plotters_backend::{
@@ -83,18 +86,85 @@ impl Theme {
     }
 }
 
+/// The x axis of every chart here: linear, or logarithmic for the ω axis of a curve when asked.
+///
+/// Why one type for both: plotters' chart code is generic over the coordinate types, and each
+/// x-axis type compiled all of it (the chart builder, the mesh, the series drawing) once more
+/// into the .wasm. This delegates every method to plotters' own linear or logarithmic axis, so
+/// ticks, labels and pixels are the same as with those.
+pub enum Axis {
+    /// plotters' linear axis, as for a range `a..b`.
+    Linear(RangedCoordf64),
+    /// plotters' logarithmic axis, as for `(a..b).log_scale()`.
+    Log(LogCoord<f64>),
+}
+
+impl Axis {
+    /// A linear axis over `range`.
+    pub fn linear(range: std::ops::Range<f64>) -> Self {
+        Self::Linear(range.into())
+    }
+
+    /// A logarithmic axis over `range` (both ends positive).
+    pub fn log(range: std::ops::Range<f64>) -> Self {
+        Self::Log(range.log_scale().into())
+    }
+}
+
+impl Ranged for Axis {
+    type FormatOption = NoDefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        match self {
+            Self::Linear(a) => a.map(value, limit),
+            Self::Log(a) => a.map(value, limit),
+        }
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        match self {
+            Self::Linear(a) => a.key_points(hint),
+            Self::Log(a) => a.key_points(hint),
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        match self {
+            Self::Linear(a) => a.range(),
+            Self::Log(a) => a.range(),
+        }
+    }
+
+    fn axis_pixel_range(&self, limit: (i32, i32)) -> std::ops::Range<i32> {
+        match self {
+            Self::Linear(a) => a.axis_pixel_range(limit),
+            Self::Log(a) => a.axis_pixel_range(limit),
+        }
+    }
+}
+
+impl ValueFormatter<f64> for Axis {
+    fn format_ext(&self, value: &f64) -> String {
+        match self {
+            Self::Linear(a) => a.format_ext(value),
+            Self::Log(a) => a.format_ext(value),
+        }
+    }
+}
+
+/// A chart of every kind here: x on an [`Axis`], y linear.
+pub type Chart<'a> = ChartContext<'a, Canvas, Cartesian2d<Axis, RangedCoordf64>>;
+
 /// Draws the mesh every chart here shares: the axis captions, `labels` ticks per axis, tick
 /// labels with as many digits as the axis spans need, and light grid lines.
-pub fn draw_mesh<X>(
-    cc: &mut ChartContext<'_, Canvas, Cartesian2d<X, plotters::coord::types::RangedCoordf64>>,
+pub fn draw_mesh(
+    cc: &mut Chart<'_>,
     theme: &Theme,
     (x_desc, y_desc): (&str, &str),
     (x_labels, y_labels): (usize, usize),
     (x_span, y_span): (f64, f64),
-) -> Result<(), JsValue>
-where
-    X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
-{
+) -> Result<(), JsValue> {
     cc.configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)

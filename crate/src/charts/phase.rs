@@ -7,8 +7,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, Corner, PixelMap,
-    Theme, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, Axis, Corner,
+    PixelMap, Theme, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// One model's trajectory in the phase plane.
@@ -74,7 +74,7 @@ pub fn draw(
         .caption(caption, theme.font(16.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
-        .build_cartesian_2d(x0..x1, y0..y1)
+        .build_cartesian_2d(Axis::linear(x0..x1), y0..y1)
         .map_err(js_err)?;
     draw_mesh(
         &mut cc,
