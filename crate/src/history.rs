@@ -58,7 +58,7 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// Integrates from the initial conditions to `t_end` and keeps at most about `max_samples`
 /// samples (every step when the run is short enough). The time step is chosen as for
-/// [`crate::characteristics`] at this ω, so histories and characteristics agree.
+/// [`crate::characteristics`](fn@crate::characteristics) at this ω, so histories and characteristics agree.
 pub fn history(
     params: &Params,
     omega: f64,

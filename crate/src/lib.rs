@@ -1,8 +1,9 @@
 //! The vibromotor engine: the paper's model of a vibrating mass driving a translating mass
 //! through a one-way coupling, integrated by Newmark's constant-average-acceleration method.
 //!
-//! Entry points: [`characteristics`] at one ω, [`sweep`] over a grid of ω, [`history`] for
-//! time histories. Every one validates its input and returns [`Error`] rather than panic.
+//! Entry points: [`characteristics`](fn@characteristics) at one ω, [`sweep`](fn@sweep) over a
+//! grid of ω, [`history`](fn@history) for time histories. Every one validates its input and
+//! returns [`Error`] rather than panic.
 //! The physics modules know nothing of the web; the WebAssembly bindings live in `wasm`.
 
 pub mod characteristics;
