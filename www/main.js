@@ -23,7 +23,7 @@ const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
 const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n', a_v: 'chart-a-v' };
 /** Fields whose change leaves the curves as they are (they depend on neither). */
 const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
-/** The URL hash is rewritten at most this often (ms); the last state always gets written. */
+/** During a drag the URL hash is rewritten at most this often (ms); its end is written at once. */
 const HASH_INTERVAL = 250;
 /** A running sweep's progress bar and text are updated at most this often (ms). */
 const PROGRESS_INTERVAL = 100;
@@ -426,7 +426,16 @@ async function main() {
     hashAt = performance.now();
     history.replaceState(null, '', encodeHash(state));
   };
-  // A rewrite still waiting when the page is left is done at once, so a reload restores it.
+  // Only a slider's stream of input (a drag) is throttled: each edit of a field, a select or a
+  // button is written at once, and so is the end of a drag (its change event), so that a
+  // reload or a copied address has the last state. A rewrite still waiting when the page is
+  // left is done at once too, for the history entry that Back returns to.
+  let sliding = false;
+  document.addEventListener('input', (ev) => (sliding = ev.target instanceof HTMLInputElement && ev.target.type === 'range'), true);
+  document.addEventListener('change', () => {
+    sliding = false;
+    if (hashTimer !== null) writeHash();
+  });
   window.addEventListener('pagehide', () => hashTimer !== null && writeHash());
 
   /**
@@ -460,15 +469,16 @@ async function main() {
       dirty.readouts = false;
       showReadouts(result, state);
     }
-    // The URL follows the state, rewritten at most every HASH_INTERVAL ms: each rewrite is a
-    // same-document navigation of about a millisecond, which a drag or a held arrow key would
-    // otherwise pay on every input. The timer always writes the last state.
+    // The URL follows the state; during a drag it is rewritten at most every HASH_INTERVAL ms,
+    // since each rewrite is a same-document navigation of about a millisecond, which the drag
+    // would otherwise pay on every input. The timer always writes the last state.
     if (dirty.hash) {
       dirty.hash = false;
-      const wait = HASH_INTERVAL - (performance.now() - hashAt);
+      const wait = sliding ? HASH_INTERVAL - (performance.now() - hashAt) : 0;
       if (wait <= 0) writeHash();
       else hashTimer ??= setTimeout(writeHash, wait);
     }
+    sliding = false; // a drag's next input says so again
     if (answered && !all) return; // frame() asks for the next frame anyway
     if (dirty.phase && result) {
       dirty.phase = false;

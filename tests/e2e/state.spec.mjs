@@ -69,6 +69,29 @@ test('a burst of slider inputs rewrites the URL sparingly and ends on the last v
   await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('mu'))).toBe(last);
 });
 
+test('a reload right after a drag ends, or right after typing, restores the last value', async ({ page }) => {
+  await open(page);
+  const dragged = await page.evaluate(async () => {
+    const el = document.querySelector('#slider-mu');
+    for (let i = 1; i <= 4; i++) {
+      el.value = String(Number(el.value) + 40);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise(requestAnimationFrame);
+    }
+    el.dispatchEvent(new Event('change', { bubbles: true })); // the pointer is released
+    return document.querySelector('#param-mu').value;
+  });
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await expect(page.locator('#param-mu')).toHaveValue(dragged);
+
+  await page.locator('#param-h1').fill('0.3'); // input events only, no change (no blur)
+  await page.evaluate(() => new Promise(requestAnimationFrame));
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await expect(page.locator('#param-h1')).toHaveValue('0.3');
+});
+
 test('the URL hash holds the state: a reload of the link restores it exactly', async ({ page, context }) => {
   await open(page);
   await page.locator('#param-same-h').uncheck();
