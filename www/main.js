@@ -25,6 +25,8 @@ const CURVE_IDS = { eta: 'chart-eta', mean_v2: 'chart-mean-v2', a_n: 'chart-a-n'
 const CURVE_NEUTRAL = new Set(['omega', 'periods', 'window']);
 /** During a drag the URL hash is rewritten at most this often (ms); its end is written at once. */
 const HASH_INTERVAL = 250;
+/** The longest the phase portrait and the curves wait behind new time histories (ms). */
+const DEFER_LIMIT = 100;
 /** A running sweep's progress bar and text are updated at most this often (ms). */
 const PROGRESS_INTERVAL = 100;
 
@@ -438,10 +440,14 @@ async function main() {
   });
   window.addEventListener('pagehide', () => hashTimer !== null && writeHash());
 
+  let deferredSince = null; // when the rest first waited for a frame without new histories
+
   /**
    * Draws what is marked dirty; called from the animation frame. The time histories and the
    * read-outs go first; when they were drawn, the rest waits for the next frame (unless
-   * `all`), so the frame that answers an edit does no more than it must.
+   * `all`), so the frame that answers an edit does no more than it must. It waits at most
+   * DEFER_LIMIT ms: in a steady drag every frame brings new histories, and the phase portrait,
+   * the curves and the sweep's progress must follow the drag too.
    */
   function draw({ all = false } = {}) {
     let answered = false;
@@ -479,7 +485,11 @@ async function main() {
       else hashTimer ??= setTimeout(writeHash, wait);
     }
     sliding = false; // a drag's next input says so again
-    if (answered && !all) return; // frame() asks for the next frame anyway
+    if (answered && !all) {
+      deferredSince ??= performance.now();
+      if (performance.now() - deferredSince < DEFER_LIMIT) return; // frame() asks for the next frame anyway
+    }
+    deferredSince = null;
     if (dirty.phase && result) {
       dirty.phase = false;
       sim.draw_phase($('chart-phase'));

@@ -54,6 +54,35 @@ test('the curves come from the worker pool and end in the "done" state', async (
   expect(Math.abs(curves.eta[k] - c.eta) / Math.abs(c.eta), `η at ω = ${curves.omegas[k]}`).toBeLessThan(1e-6);
 });
 
+test('in a steady drag (an input every frame) the phase portrait and the curves follow too', async ({ page }) => {
+  await open(page);
+  await sweepDone(page);
+  const drawn = await page.evaluate(async () => {
+    const sim = window.vibromotor.sim;
+    const n = { history: 0, phase: 0, curve: 0, results: 0, frames: 0 };
+    for (const [k, key] of [['draw_history', 'history'], ['draw_phase', 'phase'], ['draw_curve', 'curve']]) {
+      const f = sim[k].bind(sim);
+      sim[k] = (...a) => (n[key]++, f(...a));
+    }
+    const el = document.querySelector('#slider-mu');
+    let last = window.vibromotor.curves;
+    const t0 = performance.now();
+    for (let i = 0; performance.now() - t0 < 1500; i++) {
+      el.value = String(300 + 200 * Math.sin(i / 20));
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise(requestAnimationFrame);
+      n.frames++;
+      if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
+    }
+    return n;
+  });
+  expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
+  // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
+  expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3);
+  expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
+  expect(drawn.results, 'new curves arrive during the drag').toBeGreaterThan(0);
+});
+
 test('the schematic animates when played (JS drives the render loop)', async ({ page }) => {
   await open(page);
   const before = await canvasInfo(page, 'schematic');
