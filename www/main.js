@@ -1,6 +1,6 @@
 /**
  * The page: wires the controls to the engine's Simulator handle, owns the render loop
- * (requestAnimationFrame), and hands canvases to Rust for drawing. Every number shown comes
+ * (requestAnimationFrame, on demand), and hands canvases to Rust for drawing. Every number shown comes
  * from the engine; this file only decides what to ask for and where to put the answer.
  *
  * Flow of an edit: a control reports a value → `attempt` pushes the candidate state into the
@@ -65,7 +65,25 @@ async function main() {
   // What the next frame redraws. The time histories and read-outs come first; the phase
   // portrait, the schematic's data, the curves and the warnings follow in the frame after, so
   // the frame that answers an edit stays short.
-  const dirty = { history: true, phase: true, readouts: true, curves: true, warnings: false, hash: false };
+  // The render loop runs on demand: marking anything dirty asks for a frame, and a frame asks
+  // for the next only while something still waits (drawing deferred, a sweep state not shown
+  // yet, the schematic playing), so an idle page costs the browser nothing.
+  let framePending = false;
+  const schedule = () => {
+    if (framePending) return;
+    framePending = true;
+    requestAnimationFrame(frame);
+  };
+  const dirty = new Proxy(
+    { history: true, phase: true, readouts: true, curves: true, warnings: false, hash: false },
+    {
+      set(flags, key, on) {
+        flags[key] = on;
+        if (on) schedule();
+        return true;
+      },
+    },
+  );
 
   /**
    * The periods of the time history: the state's N, or when automatic the default N, fewer
@@ -308,6 +326,7 @@ async function main() {
     // Progress arrives with every chunk of every worker; the page shows the latest once a frame.
     onState: (s, text, fraction) => {
       sweepUi = { s, text, fraction };
+      schedule();
     },
     onError: (message) => {
       sweepError = message;
@@ -386,6 +405,7 @@ async function main() {
     }
   };
   const schematic = new Schematic($('schematic'));
+  schematic.onChange = schedule;
   allCanvases.forEach(fit);
   new ResizeObserver(refit).observe(document.querySelector('main'));
   addPngButtons(allCanvases);
@@ -519,6 +539,7 @@ async function main() {
   }
 
   function frame(now) {
+    framePending = false;
     frameStart = performance.now();
     try {
       draw();
@@ -527,7 +548,7 @@ async function main() {
     }
     schematic.tick(now);
     placeCursors(schematic.t);
-    requestAnimationFrame(frame);
+    if (Object.values(dirty).some(Boolean) || sweepUi || schematic.playing || schematic.dirty) schedule();
   }
 
   window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };
@@ -537,7 +558,7 @@ async function main() {
   syncAll();
   draw({ all: true });
   document.body.dataset.ready = '1';
-  requestAnimationFrame(frame);
+  schedule();
 }
 
 main();

@@ -91,6 +91,19 @@ export class Schematic {
     this.playing = false;
     this.speed = 0.5; // excitation periods per second of real time
     this.last = null;
+    this._dirty = false;
+    /** Called when the schematic needs an animation frame: the page draws only on demand. */
+    this.onChange = null;
+  }
+
+  /** Whether the next tick redraws; setting it asks for a frame (see `onChange`). */
+  get dirty() {
+    return this._dirty;
+  }
+
+  set dirty(on) {
+    this._dirty = on;
+    if (on) this.onChange?.();
   }
 
   /**
@@ -115,6 +128,7 @@ export class Schematic {
   play(on = !this.playing) {
     this.playing = on;
     this.last = null;
+    this.onChange?.();
   }
 
   /** Advances by a fiftieth of a period. */

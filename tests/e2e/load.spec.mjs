@@ -83,6 +83,27 @@ test('in a steady drag (an input every frame) the phase portrait and the curves 
   expect(drawn.results, 'new curves arrive during the drag').toBeGreaterThan(0);
 });
 
+test('an idle page asks for no animation frames; an edit or Play starts them again', async ({ page }) => {
+  await open(page);
+  await sweepDone(page);
+  await page.waitForTimeout(300); // the last progress and warnings are shown
+  const idle = await page.evaluate(async () => {
+    window.__frames = 0;
+    const request = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (f) => (window.__frames++, request(f));
+    await new Promise((r) => setTimeout(r, 1000));
+    return window.__frames;
+  });
+  expect(idle, 'frames asked for in 1 s of an idle page').toBe(0);
+  const before = await readouts(page);
+  await page.locator('#param-omega').fill('0.8');
+  await expect.poll(async () => (await readouts(page))['out-eta']).not.toBe(before['out-eta']);
+  expect(await page.evaluate(() => window.__frames)).toBeGreaterThan(0);
+  const t0 = await page.evaluate(() => window.vibromotor.schematic.t);
+  await page.locator('#anim-play').click();
+  await expect.poll(() => page.evaluate(() => window.vibromotor.schematic.t)).not.toBe(t0);
+});
+
 test('the schematic animates when played (JS drives the render loop)', async ({ page }) => {
   await open(page);
   const before = await canvasInfo(page, 'schematic');
