@@ -102,9 +102,8 @@ impl Integrals {
 /// step adds its end values once, and each unbroken stretch of steps adds half its first
 /// values and takes off half its last (h·Σ fᵢ − h/2·(f₀ − fₙ) is the rule). That halves the
 /// rule's arithmetic in the step loop; split steps are integrated piece by piece instead.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Trapezoid {
-    half: f64,
     /// Σ of (v1·sin, v1², v2², w²) at the ends of whole steps, w² only where engaged.
     ends: [f64; 4],
     /// Σ of the ±½-weighted stretch ends, in the same order.
@@ -112,16 +111,17 @@ struct Trapezoid {
     engaged_steps: u64,
 }
 
+/// The integrands that every step has, whatever its mode: v1·sin ωt, v1², v2².
+#[inline(always)]
+fn integrands(s: &State) -> [f64; 3] {
+    [s.v1 * s.sin, s.v1 * s.v1, s.v2 * s.v2]
+}
+
 impl Trapezoid {
     /// Starts the rule at `s`, the first stretch opening there.
     #[inline(always)]
-    fn open(s: &State, half: f64) -> Self {
-        let mut rule = Self {
-            half,
-            ends: [0.0; 4],
-            edges: [0.0; 4],
-            engaged_steps: 0,
-        };
+    fn open(s: &State) -> Self {
+        let mut rule = Self::default();
         rule.reopen(s);
         rule
     }
@@ -129,18 +129,18 @@ impl Trapezoid {
     /// Opens a stretch of whole steps at `s`.
     #[inline(always)]
     fn reopen(&mut self, s: &State) {
-        self.edges[0] += s.v1 * s.sin;
-        self.edges[1] += s.v1 * s.v1;
-        self.edges[2] += s.v2 * s.v2;
+        for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
+            *edge += f;
+        }
     }
 
     /// Closes the stretch of whole steps ending at `s`; `engaged_run` tells whether the steps
     /// just before `s` were engaged ones, whose stretch of w² closes there too.
     #[inline(always)]
     fn close(&mut self, s: &State, engaged_run: bool) {
-        self.edges[0] -= s.v1 * s.sin;
-        self.edges[1] -= s.v1 * s.v1;
-        self.edges[2] -= s.v2 * s.v2;
+        for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
+            *edge -= f;
+        }
         if engaged_run {
             let w = s.v1 - s.v2;
             self.edges[3] -= w * w;
@@ -151,9 +151,9 @@ impl Trapezoid {
     /// step before it was a whole engaged step.
     #[inline(always)]
     fn add_step(&mut self, a: &State, b: &State, engaged: bool, engaged_run: bool) {
-        self.ends[0] += b.v1 * b.sin;
-        self.ends[1] += b.v1 * b.v1;
-        self.ends[2] += b.v2 * b.v2;
+        for (end, f) in self.ends.iter_mut().zip(integrands(b)) {
+            *end += f;
+        }
         if engaged != engaged_run {
             // A stretch of engaged steps opens or closes at a.
             let w = a.v1 - a.v2;
@@ -169,7 +169,7 @@ impl Trapezoid {
     /// Adds the rule's integrals to `sums`, the steps being `dt` long.
     #[inline(always)]
     fn finish(&self, sums: &mut Integrals, dt: f64) {
-        let rule = |k: usize| dt * self.ends[k] + self.half * self.edges[k];
+        let rule = |k: usize| dt * self.ends[k] + 0.5 * dt * self.edges[k];
         sums.v1_sin += rule(0);
         sums.v1_sq += rule(1);
         sums.v2_sq += rule(2);
@@ -392,7 +392,7 @@ impl Stepper {
     ) {
         let mut run_mode = state.v1 > state.v2;
         let mut run_len = 0u64;
-        let mut rule = Trapezoid::open(state, self.half_dt);
+        let mut rule = Trapezoid::open(state);
         for _ in 0..steps {
             let before = *state;
             let engaged = self.step(state);
