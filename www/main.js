@@ -1,7 +1,7 @@
 /**
  * The page: wires the controls to the engine's Simulator handle, owns the render loop
- * (requestAnimationFrame, on demand), and hands canvases to Rust for drawing. Every number shown comes
- * from the engine; this file only decides what to ask for and where to put the answer.
+ * (requestAnimationFrame, on demand), and hands canvases to Rust for drawing. Every number
+ * shown comes from the engine; this file only decides what to ask for and where to put it.
  *
  * Flow of an edit: a control reports a value → `attempt` pushes the candidate state into the
  * Simulator and runs it (history and characteristics at the current ω) → on success the
@@ -67,7 +67,7 @@ async function main() {
   // the frame that answers an edit stays short.
   // The render loop runs on demand: marking anything dirty asks for a frame, and a frame asks
   // for the next only while something still waits (drawing deferred, a sweep state not shown
-  // yet, the schematic playing), so an idle page costs the browser nothing.
+  // yet; a playing schematic asks for its own), so an idle page costs the browser nothing.
   let framePending = false;
   const schedule = () => {
     if (framePending) return;
@@ -323,7 +323,8 @@ async function main() {
       dirty.curves = true;
       dirty.warnings = true;
     },
-    // Progress arrives with every chunk of every worker; the page shows the latest once a frame.
+    // Progress arrives with every chunk of every worker; the page shows the latest, at most
+    // every PROGRESS_INTERVAL ms (showSweepState).
     onState: (s, text, fraction) => {
       sweepUi = { s, text, fraction };
       schedule();
@@ -548,7 +549,8 @@ async function main() {
     }
     schematic.tick(now);
     placeCursors(schematic.t);
-    if (Object.values(dirty).some(Boolean) || sweepUi || schematic.playing || schematic.dirty) schedule();
+    // (A playing schematic asks for its own frames: its tick marks it dirty, see onChange.)
+    if (Object.values(dirty).some(Boolean) || sweepUi) schedule();
   }
 
   window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };

@@ -57,6 +57,16 @@ function dashpot(ctx, x0, x1, y) {
   ctx.stroke();
 }
 
+/** A mass: a box `w` wide and 60 high from x, centred on y, filled with `fill`, and its label. */
+function mass(ctx, x, y, w, fill, label) {
+  ctx.fillStyle = fill;
+  ctx.fillRect(x, y - 30, w, 60);
+  ctx.strokeRect(x, y - 30, w, 60);
+  ctx.fillStyle = INK;
+  ctx.font = 'bold 18px sans-serif';
+  ctx.fillText(label, x + w / 2 - 5, y + 6);
+}
+
 /** An arrow from (x0, y) to (x1, y) with a label above it. */
 function arrow(ctx, x0, x1, y, label, color) {
   ctx.save();
@@ -206,12 +216,7 @@ export class Schematic {
     ctx.font = '14px sans-serif';
     ctx.fillText('n₁²', (wall + x1) / 2 - 10, y1 - 32);
     ctx.fillText('h₁', (wall + x1) / 2 - 6, y1 + 44);
-    ctx.fillStyle = '#dbe7f7';
-    ctx.fillRect(x1, y1 - 30, m1w, 60);
-    ctx.strokeRect(x1, y1 - 30, m1w, 60);
-    ctx.fillStyle = INK;
-    ctx.font = 'bold 18px sans-serif';
-    ctx.fillText('1', x1 + m1w / 2 - 5, y1 + 6);
+    mass(ctx, x1, y1, m1w, '#dbe7f7', '1');
     const force = d.a * Math.sin(d.omega * s.t);
     arrow(ctx, x1 + m1w + 8, x1 + m1w + 8 + (force / (Math.abs(d.a) || 1)) * 60, y1 - 40, 'a·sin ωt', '#b0306a');
 
@@ -231,12 +236,7 @@ export class Schematic {
     const m2w = 110;
     const x2 = centre - m2w / 2;
     ctx.lineWidth = 2;
-    ctx.fillStyle = '#f6e2d3';
-    ctx.fillRect(x2, y2 - 30, m2w, 60);
-    ctx.strokeRect(x2, y2 - 30, m2w, 60);
-    ctx.fillStyle = INK;
-    ctx.font = 'bold 18px sans-serif';
-    ctx.fillText('2', x2 + m2w / 2 - 5, y2 + 6);
+    mass(ctx, x2, y2, m2w, '#f6e2d3', '2');
     ctx.font = '14px sans-serif';
     ctx.fillText('h₂ (friction with the ground)', x2 + m2w + 10, groundY - 6);
     // f2 acts along +u (to the right) when positive: drawn pushing on the mass's left face,
