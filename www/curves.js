@@ -1,7 +1,6 @@
 /**
  * The characteristic curves against ω (the paper's Fig. 3–6), computed off the main thread by
- * the worker pool: a coarse grid first so something shows at once, then the refined grid. A
- * newer request cancels the older one, so only the latest parameters are ever computed.
+ * the worker pool: a coarse grid first so something shows at once, then the refined grid.
  */
 import { SweepPool, FIELDS } from './sweep-pool.js';
 
@@ -59,7 +58,15 @@ class MainThreadPool {
   }
 }
 
-/** Runs the sweeps for the page and keeps the latest finished curves. */
+/**
+ * Runs the sweeps for the page and keeps the latest finished curves.
+ *
+ * A new request drops a running refined stage (the coarse curves of the older request are shown
+ * already) but lets a running coarse stage finish first: were every request to cancel whatever
+ * runs, a steady drag with inputs closer together than one coarse sweep (a slow machine, or a
+ * fast hand) would never see a curve until the pointer stopped. So the curves follow a drag as
+ * fast as coarse sweeps complete, and the last request is always the one computed in full.
+ */
 export class Curves {
   /**
    * @param {object} hooks  onResult(curves), onState(state, text, fraction), onError(message),
@@ -71,6 +78,8 @@ export class Curves {
     this.generation = 0;
     this.jobs = [];
     this.latest = null;
+    this.waiting = null; // the newest request, not started yet
+    this.coarseRunning = false;
     this.fallback = new MainThreadPool(sweepPacked);
     try {
       this.pool = new SweepPool({});
@@ -84,19 +93,29 @@ export class Curves {
     }
   }
 
-  /** Cancels whatever is running. */
+  /** Cancels whatever is running; a request waiting for it is dropped too. */
   cancel() {
     for (const job of this.jobs) job.cancel();
     this.jobs = [];
+    this.waiting = null;
+    this.coarseRunning = false;
+    this.generation++;
   }
 
   /**
-   * Starts computing the curves for `request` = { params, settings: [primary, overlay?],
-   * min, max, points, log, coarse }, cancelling any older request.
+   * Asks for the curves of `request` = { params, settings: [primary, overlay?], min, max,
+   * points, log, coarse }; they replace those of any older request (see the class comment).
    */
-  async start(request) {
+  start(request) {
+    if (this.coarseRunning) {
+      this.waiting = request; // run() starts it as soon as the coarse stage is in
+      return;
+    }
     this.cancel();
-    const generation = ++this.generation;
+    this.run(request, this.generation);
+  }
+
+  async run(request, generation) {
     const current = () => generation === this.generation;
     await this.ready;
     if (!current()) return;
@@ -111,6 +130,7 @@ export class Curves {
         const done = request.settings.map(() => 0);
         const total = omegas.length * request.settings.length;
         this.hooks.onState('running', `computing the ${stage} curves: 0 of ${total} points`, 0);
+        this.coarseRunning = stage === 'coarse';
         this.jobs = request.settings.map((settings, k) =>
           this.pool.run({
             params: request.params,
@@ -125,14 +145,25 @@ export class Curves {
         );
         const results = await Promise.all(this.jobs.map((j) => j.promise));
         if (!current()) return;
+        this.coarseRunning = false;
         this.latest = { omegas, primary: results[0], overlay: results[1] ?? null, stage, log: request.log };
         this.hooks.onResult(this.latest);
+        const next = this.waiting;
+        if (next) {
+          this.start(next); // the refined stage of an outdated request is not worth its time
+          return;
+        }
       }
       const ms = this.latest?.primary?.ms;
       this.hooks.onState('done', `${this.latest.omegas.length} points${ms ? ` in ${Math.round(ms)} ms` : ''}`, 1);
     } catch (err) {
       if (err?.name === 'AbortError' || !current()) return;
+      const next = this.waiting;
       this.cancel();
+      if (next) {
+        this.start(next); // the failure was an outdated request's; the newest may well run
+        return;
+      }
       this.hooks.onState('error', 'the curves could not be computed', 0);
       this.hooks.onError(err?.message ?? String(err));
     }

@@ -54,34 +54,55 @@ test('the curves come from the worker pool and end in the "done" state', async (
   expect(Math.abs(curves.eta[k] - c.eta) / Math.abs(c.eta), `η at ω = ${curves.omegas[k]}`).toBeLessThan(1e-6);
 });
 
-test('in a steady drag (an input every frame) the phase portrait and the curves follow too', async ({ page }) => {
-  await open(page);
-  await sweepDone(page);
-  const drawn = await page.evaluate(async () => {
-    const sim = window.vibromotor.sim;
-    const n = { history: 0, phase: 0, curve: 0, results: 0, frames: 0 };
-    for (const [k, key] of [['draw_history', 'history'], ['draw_phase', 'phase'], ['draw_curve', 'curve']]) {
-      const f = sim[k].bind(sim);
-      sim[k] = (...a) => (n[key]++, f(...a));
-    }
-    const el = document.querySelector('#slider-mu');
-    let last = window.vibromotor.curves;
-    const t0 = performance.now();
-    for (let i = 0; performance.now() - t0 < 1500; i++) {
-      el.value = String(300 + 200 * Math.sin(i / 20));
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      await new Promise(requestAnimationFrame);
-      n.frames++;
-      if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
-    }
-    return n;
+// λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) take several frames, as any
+// setting does on a slow machine: a drag's inputs then come faster than the curves complete.
+// Here a new curve lands every few hundred ms (4–5 in the drag on the machine this was written
+// on); a page that restarts the sweep on every input shows none.
+const DRAGS = [
+  { name: 'the defaults', hash: '', results: 3 },
+  { name: 'a coarse sweep longer than a frame', hash: '#lambda=1000&omega-min=0.01', results: 1 },
+];
+for (const { name, hash, results } of DRAGS) {
+  test(`in a steady drag (an input every frame) the phase portrait and the curves follow too: ${name}`, async ({ page }) => {
+    await open(page, hash);
+    await sweepDone(page);
+    const drawn = await page.evaluate(async () => {
+      const sim = window.vibromotor.sim;
+      const n = { history: 0, phase: 0, curve: 0, results: 0, frames: 0 };
+      for (const [k, key] of [['draw_history', 'history'], ['draw_phase', 'phase'], ['draw_curve', 'curve']]) {
+        const f = sim[k].bind(sim);
+        sim[k] = (...a) => (n[key]++, f(...a));
+      }
+      const el = document.querySelector('#slider-mu');
+      let last = window.vibromotor.curves;
+      const t0 = performance.now();
+      for (let i = 0; performance.now() - t0 < 1500; i++) {
+        el.value = String(300 + 200 * Math.sin(i / 20));
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        await new Promise(requestAnimationFrame);
+        n.frames++;
+        if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
+      }
+      return n;
+    });
+    expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
+    // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
+    expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3);
+    expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
+    expect(drawn.results, `new curves arrive during the drag: ${JSON.stringify(drawn)}`).toBeGreaterThanOrEqual(results);
+    // The drag's last value is the one computed in full: a point of the refined curves against
+    // the native engine at the final μ (to the steady-state tolerance, as above).
+    await sweepDone(page);
+    const end = await page.evaluate(() => {
+      const { curves, state } = window.vibromotor;
+      const k = Math.floor(curves.omegas.length / 3);
+      return { stage: curves.stage, mu: state.mu, omega: curves.omegas[k], eta: curves.primary.eta[k] };
+    });
+    expect(end.stage).toBe('refined');
+    const c = native(end.omega, { mu: end.mu, ...(hash ? { lambda: 1000 } : {}) });
+    expect(Math.abs(end.eta - c.eta) / Math.abs(c.eta), `η at ω = ${end.omega}, μ = ${end.mu}`).toBeLessThan(1e-6);
   });
-  expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
-  // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
-  expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3);
-  expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
-  expect(drawn.results, 'new curves arrive during the drag').toBeGreaterThan(0);
-});
+}
 
 test('an idle page asks for no animation frames; an edit or Play starts them again', async ({ page }) => {
   await open(page);
