@@ -163,7 +163,7 @@ export async function measurePage(browser, url, { loads = 5, inputs = 60, gap = 
     if (longtasks === null) {
       out.longtaskNote = 'no longtask observer in this browser';
     } else {
-      // Long tasks from the moment the drag began (sweeps restart on every input) to the end.
+      // Long tasks from the moment the drag began (every input asks for new curves) to the end.
       const during = longtasks.filter((t) => t.start + t.duration >= drag.sweepStart);
       out.longtask = {
         longest: during.reduce((m, t) => Math.max(m, t.duration), 0),

@@ -202,7 +202,7 @@ async function main() {
     ...(p.redrawFrame
       ? [['  of which handler / frame callbacks / paint', `${fmt.ms(p.redrawFrame.handler)} / ${fmt.ms(p.redrawFrame.frame)} / ${fmt.ms(p.redrawFrame.paint)} (medians each)`, '', '']]
       : []),
-    ['longest main-thread task during sweeps', p.longtask ? `${p.longtask.count ? fmt.ms(p.longtask.longest) : 'none over 50 ms'} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each restarting the sweep)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
+    ['longest main-thread task during sweeps', p.longtask ? `${p.longtask.count ? fmt.ms(p.longtask.longest) : 'none over 50 ms'} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each asking for new curves)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
     ...nativeRows(native),
     ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
