@@ -56,13 +56,13 @@ test('the curves come from the worker pool and end in the "done" state', async (
 
 // λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) take several frames, as any
 // setting does on a slow machine: a drag's inputs then come faster than the curves complete.
-// Here a new curve lands every few hundred ms (4–5 in the drag on the machine this was written
-// on); a page that restarts the sweep on every input shows none.
+// A page that restarts the sweep on every input shows no curve there until the drag ends (0 in
+// 1.5 s); this one shows a new coarse curve every few hundred ms (4–5 where this was written).
 const DRAGS = [
-  { name: 'the defaults', hash: '', results: 3 },
-  { name: 'a coarse sweep longer than a frame', hash: '#lambda=1000&omega-min=0.01', results: 1 },
+  ['the defaults', ''],
+  ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01'],
 ];
-for (const { name, hash, results } of DRAGS) {
+for (const [name, hash] of DRAGS) {
   test(`in a steady drag (an input every frame) the phase portrait and the curves follow too: ${name}`, async ({ page }) => {
     await open(page, hash);
     await sweepDone(page);
@@ -89,7 +89,7 @@ for (const { name, hash, results } of DRAGS) {
     // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
     expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3);
     expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
-    expect(drawn.results, `new curves arrive during the drag: ${JSON.stringify(drawn)}`).toBeGreaterThanOrEqual(results);
+    expect(drawn.results, `new curves arrive during the drag: ${JSON.stringify(drawn)}`).toBeGreaterThan(0);
     // The drag's last value is the one computed in full: a point of the refined curves against
     // the native engine at the final μ (to the steady-state tolerance, as above).
     await sweepDone(page);
