@@ -356,6 +356,7 @@ async function main() {
   // Fixes offered by the warnings.
   const fixes = {
     dtAuto: () => applyState({ ...state, dtAuto: true }, ['dt']),
+    f2Load: () => applyState({ ...state, f2: -state.f2 }, ['f2']),
     morePeriods: () => applyState({ ...state, 'max-periods': Math.min(1000000, state['max-periods'] * 4) }, ['max-periods']),
   };
 

@@ -14,6 +14,9 @@ export function fmt(x) {
   return x.toPrecision(4).replace('-', '−');
 }
 
+/** A number to four significant digits without trailing zeros, as a control shows it. */
+const short = (x) => String(Number(x.toPrecision(4))).replace('-', '−');
+
 /** Legend names of the primary and the overlaid model, as the charts use them. */
 export function modelNames(state) {
   const penalty = 'penalty model (paper)';
@@ -47,6 +50,18 @@ export function showReadouts(result, state) {
   }
 }
 
+/** The largest finite η at the current ω and on the curves, with its ω. */
+function largestEta(c, omega, curves) {
+  let best = { eta: Number.isFinite(c.eta) ? c.eta : -Infinity, omega };
+  for (const r of [curves?.primary, curves?.overlay]) {
+    if (!r) continue;
+    r.eta.forEach((eta, i) => {
+      if (eta > best.eta) best = { eta, omega: curves.omegas[i] };
+    });
+  }
+  return best;
+}
+
 /** Counts the ω points of a sweep result that did not reach the steady state. */
 function unsteady(r) {
   let k = 0;
@@ -56,7 +71,7 @@ function unsteady(r) {
 
 /**
  * Rebuilds the warnings region. Each warning says what is wrong, why it matters, and offers
- * the fix as a button (`fix-dt-auto`, `fix-more-periods`).
+ * the fix as a button (`fix-dt-auto`, `fix-more-periods`, `fix-f2-load`).
  */
 export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, fixes }) {
   const items = [];
@@ -83,6 +98,16 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
     if (sweepMisses) parts.push(`${sweepMisses} point(s) of the curves did not reach the steady state either.`);
     items.push([parts.join(' '), button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods)]);
   }
+  // η above 1 looks like a broken engine; it is eq. (12) read with f₂ > 0, and the page says so.
+  const peak = largestEta(c, state.omega, curves);
+  if (peak.eta > 1 && state.f2 > 0) {
+    items.push([
+      `η exceeds 1 (${fmt(peak.eta)} at ω = ${short(peak.omega)}): with f₂ > 0, f₂ pushes mass 2 along its drift, so A_n is work put in by f₂, ` +
+        'not delivered to a load, and η (eq. 12) is no efficiency there. A load resisting the drift is a negative f₂ (η is then negative, eq. 12 as written).',
+      button('fix-f2-load', `Make f₂ a load (f₂ = ${short(-state.f2)})`, fixes.f2Load),
+      'ℹ',
+    ]);
+  }
   if (sweepError) items.push([`The curves could not be computed: ${sweepError}`]);
   if (refusal) items.push([refusal]);
   if (poolNotice) items.push([poolNotice]);
@@ -92,7 +117,7 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   if (container.dataset.key === key) return;
   container.dataset.key = key;
   container.replaceChildren(
-    ...items.map(([text, fix]) => el('div', { class: 'warning' }, el('span', { class: 'icon', 'aria-hidden': 'true', text: '⚠' }), el('p', { text }), fix ?? null)),
+    ...items.map(([text, fix, icon = '⚠']) => el('div', { class: 'warning' }, el('span', { class: 'icon', 'aria-hidden': 'true', text: icon }), el('p', { text }), fix ?? null)),
   );
   container.hidden = items.length === 0;
 }

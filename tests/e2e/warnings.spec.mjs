@@ -1,6 +1,6 @@
 // The numerics controls and the warnings region: a step above the chatter bound and a steady
-// state not reached are explained, and their fix buttons work.
-import { test, expect, open, readouts, readoutsChange, native, expectAgreement, typeInto, canvasInfo, canvasChanges } from './helpers.mjs';
+// state not reached are explained, and so is an η above 1; their fix buttons work.
+import { test, expect, open, readouts, readoutsChange, native, expectAgreement, typeInto, canvasInfo, canvasChanges, sweepDone } from './helpers.mjs';
 
 test('a time step above the chatter bound is warned about, and the fix restores the automatic step', async ({ page }) => {
   await open(page);
@@ -56,4 +56,26 @@ test('the switching rule and the history window change what they should', async 
   await canvasChanges(page, 'chart-u1', u1);
   expect(await readouts(page)).toEqual(out);
   await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('window'))).toBe('1');
+});
+
+test('η above 1 (f₂ > 0 pushing mass 2) is explained, and the fix makes f₂ a load', async ({ page }) => {
+  await open(page);
+  await sweepDone(page);
+  await expect(page.locator('#warnings #fix-f2-load')).toHaveCount(0); // the paper's curves stay below 1
+  // Down to ω = 0.01 the drift is mostly f₂'s own push, v̄₂ → f₂/h₂, and η reaches about 8.
+  await typeInto(page, 'omega-min', 0.01);
+  await sweepDone(page);
+  const peak = await page.evaluate(() => Math.max(...window.vibromotor.curves.primary.eta));
+  expect(peak).toBeGreaterThan(1);
+  const warnings = page.locator('#warnings');
+  await expect(warnings).toContainText('η exceeds 1');
+  await expect(warnings).toContainText(`at ω = 0.01`);
+  const fix = warnings.locator('#fix-f2-load');
+  await expect(fix).toHaveText('Make f₂ a load (f₂ = −0.001)');
+  await fix.click();
+  await expect(page.locator('#param-f2')).toHaveValue('-0.001');
+  await sweepDone(page);
+  await expect(warnings.locator('#fix-f2-load')).toHaveCount(0);
+  expectAgreement(await readouts(page), native(0.1, { f2: -0.001 }));
+  await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('f2'))).toBe('-0.001');
 });
