@@ -61,11 +61,13 @@ class MainThreadPool {
 /**
  * Runs the sweeps for the page and keeps the latest finished curves.
  *
- * A new request drops a running refined stage (the coarse curves of the older request are shown
- * already) but lets a running coarse stage finish first: were every request to cancel whatever
- * runs, a steady drag with inputs closer together than one coarse sweep (a slow machine, or a
- * fast hand) would never see a curve until the pointer stopped. So the curves follow a drag as
- * fast as coarse sweeps complete, and the last request is always the one computed in full.
+ * A new request cancels the running sweep, with one exception: a slider's input during a drag
+ * is *patient*, and lets a running coarse stage finish first. Were every input to cancel what
+ * runs, a steady drag with inputs closer together than one coarse sweep (a slow machine, or an
+ * expensive setting) would show no curve until the pointer stopped. So during a drag the curves
+ * follow as fast as coarse sweeps complete; the drag's end (`settle`) starts the last request
+ * at once, and that one is computed in full. Typed values, presets and selects never wait: a
+ * slow value entered by mistake is corrected as soon as the correction is made.
  */
 export class Curves {
   /**
@@ -104,15 +106,21 @@ export class Curves {
 
   /**
    * Asks for the curves of `request` = { params, settings: [primary, overlay?], min, max,
-   * points, log, coarse }; they replace those of any older request (see the class comment).
+   * points, log, coarse }; they replace those of any older request. A `patient` request (a
+   * drag's input) waits for a running coarse stage to finish (see the class comment).
    */
-  start(request) {
-    if (this.coarseRunning) {
+  start(request, { patient = false } = {}) {
+    if (patient && this.coarseRunning) {
       this.waiting = request; // run() starts it as soon as the coarse stage is in
       return;
     }
     this.cancel();
     this.run(request, this.generation);
+  }
+
+  /** The drag is over: a request waiting for a coarse stage starts now. */
+  settle() {
+    if (this.waiting) this.start(this.waiting);
   }
 
   async run(request, generation) {

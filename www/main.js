@@ -62,6 +62,7 @@ async function main() {
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
   let poolNotice = null; // why the curves are computed on the page, if they are
+  let sliding = false; // the edit being handled is a range slider's input (see writeHash below)
   // What the next frame redraws. The time histories and read-outs come first; the phase
   // portrait, the schematic's data, the curves and the warnings follow in the frame after, so
   // the frame that answers an edit stays short.
@@ -322,6 +323,8 @@ async function main() {
       curves = c;
       dirty.curves = true;
       dirty.warnings = true;
+      // For scripts that drive the page (the end-to-end tests): every result, none missed.
+      document.dispatchEvent(new CustomEvent('vibromotor:curves', { detail: c }));
     },
     // Progress arrives with every chunk of every worker; the page shows the latest, at most
     // every PROGRESS_INTERVAL ms (showSweepState).
@@ -350,7 +353,7 @@ async function main() {
       points: state['omega-points'],
       log: state.log,
       coarse: COARSE_POINTS,
-    });
+    }, { patient: sliding });
   }
 
   // Fixes offered by the warnings.
@@ -454,11 +457,11 @@ async function main() {
   // button is written at once, and so is the end of a drag (its change event), so that a
   // reload or a copied address has the last state. A rewrite still waiting when the page is
   // left is done at once too, for the history entry that Back returns to.
-  let sliding = false;
   document.addEventListener('input', (ev) => (sliding = ev.target instanceof HTMLInputElement && ev.target.type === 'range'), true);
   document.addEventListener('change', () => {
     sliding = false;
     if (hashTimer !== null) writeHash();
+    curvesRunner.settle();
   });
   window.addEventListener('pagehide', () => hashTimer !== null && writeHash());
 

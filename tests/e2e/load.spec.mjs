@@ -1,7 +1,7 @@
 // The release page loads in a real browser: the wasm (after wasm-opt) instantiates, every chart
 // is drawn, the read-outs are filled and agree with the native engine, and nothing is logged
 // as an error. Screenshots of the main views go to test-results/screenshots/.
-import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, SHOTS, READOUTS, ROOT } from './helpers.mjs';
+import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, typeInto, SHOTS, READOUTS, ROOT } from './helpers.mjs';
 
 const CANVASES = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w', 'chart-phase', 'chart-eta', 'chart-mean-v2', 'chart-a-n', 'chart-a-v', 'schematic'];
 
@@ -83,6 +83,7 @@ for (const [name, hash] of DRAGS) {
         n.frames++;
         if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
       }
+      el.dispatchEvent(new Event('change', { bubbles: true })); // the pointer is released
       return n;
     });
     expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
@@ -103,6 +104,29 @@ for (const [name, hash] of DRAGS) {
     expect(Math.abs(end.eta - c.eta) / Math.abs(c.eta), `η at ω = ${end.omega}, μ = ${end.mu}`).toBeLessThan(1e-6);
   });
 }
+
+test('a typed value does not wait for a slow sweep: a mistaken λ is corrected at once', async ({ page }) => {
+  await open(page, '#omega-min=0.01&mu=0.5');
+  await sweepDone(page);
+  // λ = 3000 here makes the coarse sweep take seconds (ω = 0.01 needs ~3·10⁶ steps a period).
+  await typeInto(page, 'lambda', 3000);
+  await expect(page.locator('#sweep-text')).toContainText('computing the coarse curves');
+  await page.evaluate(() => {
+    window.seen = [];
+    document.addEventListener('vibromotor:curves', (e) => window.seen.push({ stage: e.detail.stage, omegas: Array.from(e.detail.omegas), eta: Array.from(e.detail.primary.eta) }));
+  });
+  await typeInto(page, 'lambda', 100);
+  await sweepDone(page);
+  // The curves that arrive after the correction are all λ = 100's: the slow coarse sweep was
+  // dropped, not waited for. One point of each checked natively (as above).
+  const seen = await page.evaluate(() => window.seen);
+  expect(seen.map((r) => r.stage)).toEqual(['coarse', 'refined']);
+  for (const r of seen) {
+    const k = Math.floor(r.omegas.length / 3);
+    const c = native(r.omegas[k], { mu: 0.5, lambda: 100 });
+    expect(Math.abs(r.eta[k] - c.eta) / Math.abs(c.eta), `${r.stage} η at ω = ${r.omegas[k]}`).toBeLessThan(1e-6);
+  }
+});
 
 test('an idle page asks for no animation frames; an edit or Play starts them again', async ({ page }) => {
   await open(page);
