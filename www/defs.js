@@ -21,7 +21,7 @@ export const CONTROLS = [
   { name: 'h1', kind: 'param', path: ['h1'], group: 'mass1', sym: 'h₁', label: 'viscous friction of mass 1', min: 0.001, max: 10, scale: 'log0' },
   { name: 'mu', kind: 'param', path: ['mu'], group: 'mass2', sym: 'μ', label: 'mass of mass 2 (mass 1 is the unit)', min: 0.01, max: 100, scale: 'log' },
   { name: 'h2', kind: 'param', path: ['h2'], group: 'mass2', sym: 'h₂', label: 'viscous friction of mass 2', min: 0.001, max: 10, scale: 'log0' },
-  { name: 'f2', kind: 'param', path: ['f2'], group: 'mass2', sym: 'f₂', label: 'constant force on mass 2 (< 0: a load resisting the drift)', min: -0.05, max: 0.05, scale: 'lin' },
+  { name: 'f2', kind: 'param', path: ['f2'], group: 'mass2', sym: 'f₂', label: 'constant force on mass 2 (< 0: a load against forward drift)', min: -0.05, max: 0.05, scale: 'lin' },
   { name: 'lambda', kind: 'param', path: ['lambda'], group: 'coupling', sym: 'λ', label: 'friction of the one-way coupling (penalty coefficient)', min: 0.1, max: 10000, scale: 'log0' },
   { name: 'u1', kind: 'param', path: ['initial', 'u1'], group: 'initial', sym: 'u₁(0)', label: 'initial displacement of mass 1', min: -2, max: 2, scale: 'lin' },
   { name: 'u2', kind: 'param', path: ['initial', 'u2'], group: 'initial', sym: 'u₂(0)', label: 'initial displacement of mass 2', min: -2, max: 2, scale: 'lin' },

@@ -50,16 +50,11 @@ export function showReadouts(result, state) {
   }
 }
 
-/** The largest finite η at the current ω and on the curves, with its ω. */
-function largestEta(c, omega, curves) {
-  let best = { eta: Number.isFinite(c.eta) ? c.eta : -Infinity, omega };
-  for (const r of [curves?.primary, curves?.overlay]) {
-    if (!r) continue;
-    r.eta.forEach((eta, i) => {
-      if (eta > best.eta) best = { eta, omega: curves.omegas[i] };
-    });
-  }
-  return best;
+/** The largest η at the current ω and on the curves (NaN, where A_v = 0, is passed over). */
+function largestEta(c, curves) {
+  let most = Number.isFinite(c.eta) ? c.eta : -Infinity;
+  for (const r of [curves?.primary, curves?.overlay]) if (r) for (const eta of r.eta) if (eta > most) most = eta;
+  return most;
 }
 
 /** Counts the ω points of a sweep result that did not reach the steady state. */
@@ -98,13 +93,13 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
     if (sweepMisses) parts.push(`${sweepMisses} point(s) of the curves did not reach the steady state either.`);
     items.push([parts.join(' '), button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods)]);
   }
-  // η above 1 looks like a broken engine; it is eq. (12) read with f₂ > 0, and the page says so.
-  const peak = largestEta(c, state.omega, curves);
-  if (peak.eta > 1 && state.f2 > 0) {
+  // η above 1 looks like a broken engine; it is eq. (12) where f₂ does work on mass 2, and the
+  // page says so. The text holds no number, so a drag does not make the live region repeat it.
+  if (largestEta(c, sweepError ? null : curves) > 1) {
     items.push([
-      `η exceeds 1 (${fmt(peak.eta)} at ω = ${short(peak.omega)}): with f₂ > 0, f₂ pushes mass 2 along its drift, so A_n is work put in by f₂, ` +
-        'not delivered to a load, and η (eq. 12) is no efficiency there. A load resisting the drift is a negative f₂ (η is then negative, eq. 12 as written).',
-      button('fix-f2-load', `Make f₂ a load (f₂ = ${short(-state.f2)})`, fixes.f2Load),
+      'η exceeds 1 here. There A_n > 0: f₂ and the drift of mass 2 have the same sign, so A_n is work put in by f₂, not work delivered to a load, ' +
+        'and η is not an efficiency. Work delivered against a load shows as A_n < 0 (f₂ opposing the drift), where η is negative, as eq. (12) is written.',
+      state.f2 > 0 ? button('fix-f2-load', `Make f₂ a load (f₂ = ${short(-state.f2)})`, fixes.f2Load) : null,
       'ℹ',
     ]);
   }
@@ -112,8 +107,8 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   if (refusal) items.push([refusal]);
   if (poolNotice) items.push([poolNotice]);
   // The region is aria-live: rebuilding it with the same words on every slider step would
-  // make a screen reader repeat them, so it changes only when the words do.
-  const key = items.map(([text]) => text).join('\n');
+  // make a screen reader repeat them, so it changes only when the words (buttons' too) do.
+  const key = items.map(([text, fix]) => `${text} ${fix?.textContent ?? ''}`).join('\n');
   if (container.dataset.key === key) return;
   container.dataset.key = key;
   container.replaceChildren(

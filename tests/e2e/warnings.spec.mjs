@@ -58,7 +58,7 @@ test('the switching rule and the history window change what they should', async 
   await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('window'))).toBe('1');
 });
 
-test('η above 1 (f₂ > 0 pushing mass 2) is explained, and the fix makes f₂ a load', async ({ page }) => {
+test('η above 1 (f₂ doing work on mass 2) is explained, and for f₂ > 0 the fix makes it a load', async ({ page }) => {
   await open(page);
   await sweepDone(page);
   await expect(page.locator('#warnings #fix-f2-load')).toHaveCount(0); // the paper's curves stay below 1
@@ -68,8 +68,7 @@ test('η above 1 (f₂ > 0 pushing mass 2) is explained, and the fix makes f₂ 
   const peak = await page.evaluate(() => Math.max(...window.vibromotor.curves.primary.eta));
   expect(peak).toBeGreaterThan(1);
   const warnings = page.locator('#warnings');
-  await expect(warnings).toContainText('η exceeds 1');
-  await expect(warnings).toContainText(`at ω = 0.01`);
+  await expect(warnings).toContainText('η exceeds 1 here. There A_n > 0');
   const fix = warnings.locator('#fix-f2-load');
   await expect(fix).toHaveText('Make f₂ a load (f₂ = −0.001)');
   await fix.click();
@@ -78,4 +77,10 @@ test('η above 1 (f₂ > 0 pushing mass 2) is explained, and the fix makes f₂ 
   await expect(warnings.locator('#fix-f2-load')).toHaveCount(0);
   expectAgreement(await readouts(page), native(0.1, { f2: -0.001 }));
   await expect.poll(() => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('f2'))).toBe('-0.001');
+  // A load strong enough to push mass 2 backwards does work on it too: η ≈ 10 at ω = 0.01,
+  // explained the same way, with no sign to flip.
+  await typeInto(page, 'f2', -0.05);
+  await sweepDone(page);
+  await expect(warnings).toContainText('η exceeds 1 here');
+  await expect(warnings.locator('#fix-f2-load')).toHaveCount(0);
 });
