@@ -14,9 +14,10 @@ import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash, pageCheck }
 import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
 import { Schematic } from './schematic.js';
+import { HistoryCursors } from './cursors.js';
 import { addPngButtons } from './export.js';
-import { fit, wireAnimation, wireExports, wireShare } from './wiring.js';
-import { showReadouts, showWarnings, modelNames, fmt } from './readouts.js';
+import { fit, wireAnimation, wireExports, wireShare, HashWriter } from './wiring.js';
+import { showReadouts, showWarnings, modelNames, fmt, SweepStatus } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
@@ -62,7 +63,7 @@ async function main() {
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
   let poolNotice = null; // why the curves are computed on the page, if they are
-  let sliding = false; // the edit being handled is a range slider's input (see writeHash below)
+  let sliding = false; // the edit being handled is a range slider's input (a drag)
   // What the next frame redraws. The time histories and read-outs come first; the phase
   // portrait, the schematic's data, the curves and the warnings follow in the frame after, so
   // the frame that answers an edit stays short.
@@ -295,28 +296,7 @@ async function main() {
   wireShare(() => state);
 
   // The curves, computed by the worker pool.
-  const box = $('box-eta');
-  let sweepUi = null; // the latest state of the curves' computation, not shown yet
-  let sweepShown = { s: null, at: -Infinity };
-  const showSweepState = () => {
-    if (!sweepUi) return;
-    const { s, text, fraction } = sweepUi;
-    // Progress within a running sweep is shown at most every PROGRESS_INTERVAL ms: any change
-    // to the page makes the browser re-composite every canvas, and the workers report far more
-    // often than the eye needs. A change of state (started, done, failed) shows at once.
-    const now = performance.now();
-    if (s === sweepShown.s && s === 'running' && now - sweepShown.at < PROGRESS_INTERVAL) return;
-    sweepShown = { s, at: now };
-    sweepUi = null;
-    setSweepState(s);
-    $('sweep-progress').value = fraction;
-    $('sweep-progress').hidden = s !== 'running';
-    $('sweep-text').textContent = text;
-  };
-  const setSweepState = (s) => {
-    box.dataset.sweepState = s;
-    $('curves').dataset.sweepState = s;
-  };
+  const sweepStatus = new SweepStatus({ progress: $('sweep-progress'), text: $('sweep-text'), boxes: [$('box-eta'), $('curves')] }, PROGRESS_INTERVAL);
   const curvesRunner = new Curves({
     sweepPacked: wasm.sweep_packed,
     onResult: (c) => {
@@ -327,9 +307,9 @@ async function main() {
       document.dispatchEvent(new CustomEvent('vibromotor:curves', { detail: c }));
     },
     // Progress arrives with every chunk of every worker; the page shows the latest, at most
-    // every PROGRESS_INTERVAL ms (showSweepState).
+    // every PROGRESS_INTERVAL ms (SweepStatus).
     onState: (s, text, fraction) => {
-      sweepUi = { s, text, fraction };
+      sweepStatus.set(s, text, fraction);
       schedule();
     },
     onError: (message) => {
@@ -395,75 +375,36 @@ async function main() {
 
   // Canvases: fit to their boxes now and whenever the layout changes.
   const allCanvases = [...document.querySelectorAll('canvas')];
-  let pixelRatio = 1; // device pixels of a history chart per CSS pixel, read when it is fitted
-  const measure = () => {
-    pixelRatio = $('chart-u1').width / Math.max(1, $('chart-u1').clientWidth);
-    cursorT = null;
-  };
   const refit = () => {
     if (allCanvases.map(fit).some(Boolean)) {
       dirty.history = true;
       dirty.phase = true;
       dirty.curves = true;
       schematic.dirty = true;
-      measure();
+      cursors.measure();
     }
   };
   const schematic = new Schematic($('schematic'));
   schematic.onChange = schedule;
   allCanvases.forEach(fit);
   new ResizeObserver(refit).observe(document.querySelector('main'));
-  addPngButtons(allCanvases);
-
-  // A playback cursor over each time history, placed where the schematic's time falls; the
-  // charts themselves are not redrawn for it.
-  const cursors = HISTORY_IDS.map((id) => {
-    const line = el('div', { class: 'cursor', 'aria-hidden': 'true' });
-    $(id).parentElement.append(line);
-    return line;
-  });
-  let plotExtent = null; // { left, right (device px), from, to } of the last history drawn
-  let cursorT = null;
-  measure();
-  function placeCursors(t) {
-    const key = `${t}:${schematic.playing}`;
-    if (key === cursorT || !plotExtent) return;
-    cursorT = key;
-    const { left, right, from, to } = plotExtent;
-    // At t = 0 before any playback the line would only double the y axis, so it waits.
-    const inside = t >= from && t <= to && to > from && (t > 0 || schematic.playing);
-    // No layout is read here: the ratio is measured when the canvases are fitted.
-    const left_ = `${(left + ((t - from) / (to - from)) * (right - left)) / pixelRatio}px`;
-    for (const line of cursors) {
-      if (line.hidden !== !inside) line.hidden = !inside;
-      if (inside && line.style.left !== left_) line.style.left = left_;
-    }
-  }
+  addPngButtons(allCanvases); // each canvas in a positioned wrapper, which the cursors need
+  const cursors = new HistoryCursors(HISTORY_IDS.map($));
 
   wireAnimation(schematic);
 
   wireExports({ sim, getState: () => state, getCurves: () => curves });
 
   let curvesKey = null; // what the curves were last drawn from
-  let hashAt = -Infinity;
-  let hashTimer = null;
-  const writeHash = () => {
-    clearTimeout(hashTimer);
-    hashTimer = null;
-    hashAt = performance.now();
-    history.replaceState(null, '', encodeHash(state));
-  };
-  // Only a slider's stream of input (a drag) is throttled: each edit of a field, a select or a
-  // button is written at once, and so is the end of a drag (its change event), so that a
-  // reload or a copied address has the last state. A rewrite still waiting when the page is
-  // left is done at once too, for the history entry that Back returns to.
+  // The URL hash follows the state; during a drag it is rewritten at most every HASH_INTERVAL
+  // ms, and at its end (the change event) at once.
+  const hash = new HashWriter(() => encodeHash(state), HASH_INTERVAL);
   document.addEventListener('input', (ev) => (sliding = ev.target instanceof HTMLInputElement && ev.target.type === 'range'), true);
   document.addEventListener('change', () => {
     sliding = false;
-    if (hashTimer !== null) writeHash();
+    hash.flush();
     curvesRunner.settle();
   });
-  window.addEventListener('pagehide', () => hashTimer !== null && writeHash());
 
   let deferredSince = null; // when the rest first waited for a frame without new histories
 
@@ -483,8 +424,7 @@ async function main() {
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
       const [left, right] = sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
-      plotExtent = { left, right, from, to: h.t_end };
-      cursorT = null;
+      cursors.drawn({ left, right, from, to: h.t_end });
       const how = state.periodsAuto ? ' (automatic N)' : '';
       if (editWork) {
         if (++measures > 10000) {
@@ -500,14 +440,9 @@ async function main() {
       dirty.readouts = false;
       showReadouts(result, state);
     }
-    // The URL follows the state; during a drag it is rewritten at most every HASH_INTERVAL ms,
-    // since each rewrite is a same-document navigation of about a millisecond, which the drag
-    // would otherwise pay on every input. The timer always writes the last state.
     if (dirty.hash) {
       dirty.hash = false;
-      const wait = sliding ? HASH_INTERVAL - (performance.now() - hashAt) : 0;
-      if (wait <= 0) writeHash();
-      else hashTimer ??= setTimeout(writeHash, wait);
+      hash.write({ throttled: sliding });
     }
     sliding = false; // a drag's next input says so again
     if (answered && !all) {
@@ -536,7 +471,7 @@ async function main() {
         }
       }
     }
-    showSweepState();
+    sweepStatus.show();
     if (dirty.warnings && result) {
       dirty.warnings = false;
       showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, fixes });
@@ -552,9 +487,9 @@ async function main() {
       fatal(`Drawing failed: ${messageOf(e)}`);
     }
     schematic.tick(now);
-    placeCursors(schematic.t);
+    cursors.place(schematic.t, schematic.playing);
     // (A playing schematic asks for its own frames: its tick marks it dirty, see onChange.)
-    if (Object.values(dirty).some(Boolean) || sweepUi) schedule();
+    if (Object.values(dirty).some(Boolean) || sweepStatus.pending) schedule();
   }
 
   window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };

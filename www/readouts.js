@@ -1,6 +1,6 @@
 /**
- * The read-outs of the characteristics at the current ω, and the warnings in plain words with
- * one-click fixes. Each read-out's `data-value` holds the full-precision number (String(x))
+ * The read-outs of the characteristics at the current ω, the warnings in plain words with
+ * one-click fixes, and the curves' progress. Each read-out's `data-value` holds the full-precision number (String(x))
  * for scripts and tests; its text is rounded for people.
  */
 import { el } from './controls.js';
@@ -115,4 +115,37 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
     ...items.map(([text, fix, icon = '⚠']) => el('div', { class: 'warning' }, el('span', { class: 'icon', 'aria-hidden': 'true', text: icon }), el('p', { text }), fix ?? null)),
   );
   container.hidden = items.length === 0;
+}
+
+/**
+ * The curves' progress bar and text, and their state ('running', 'done', 'error') as the
+ * `data-sweep-state` of their boxes. Progress within a running sweep is shown at most every
+ * `interval` ms: any change to the page makes the browser re-composite every canvas, and the
+ * workers report far more often than the eye needs. A change of state shows at once.
+ */
+export class SweepStatus {
+  constructor({ progress, text, boxes }, interval) {
+    Object.assign(this, { progress, text, boxes, interval });
+    this.pending = null; // the latest state reported, not shown yet
+    this.shown = { s: null, at: -Infinity };
+  }
+
+  /** Reports a state; the latest one wins. */
+  set(s, text, fraction) {
+    this.pending = { s, text, fraction };
+  }
+
+  /** Shows the state reported, unless it is progress come too soon (it then stays pending). */
+  show() {
+    if (!this.pending) return;
+    const { s, text, fraction } = this.pending;
+    const now = performance.now();
+    if (s === this.shown.s && s === 'running' && now - this.shown.at < this.interval) return;
+    this.shown = { s, at: now };
+    this.pending = null;
+    for (const box of this.boxes) box.dataset.sweepState = s;
+    this.progress.value = fraction;
+    this.progress.hidden = s !== 'running';
+    this.text.textContent = text;
+  }
 }

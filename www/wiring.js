@@ -1,6 +1,6 @@
 /**
  * Wiring of the page's smaller parts: canvas sizing, the animation buttons and keys, the
- * exports and the share link. Each takes what it needs as arguments, so main.js stays about
+ * exports, the share link and the URL hash. Each takes what it needs as arguments, so main.js stays about
  * the flow of an edit.
  */
 import { download, historyCsv, sweepCsv } from './export.js';
@@ -76,4 +76,42 @@ export function wireShare(getState) {
     }
     setTimeout(() => ($('share-link').textContent = 'Copy link'), 2000);
   });
+}
+
+/**
+ * Keeps the URL hash on the state. Only a slider's stream of input (a drag) is throttled, to a
+ * rewrite every `interval` ms: each rewrite is a same-document navigation of about a
+ * millisecond, which the drag would otherwise pay on every input. Each edit of a field, a
+ * select or a button is written at once, and so is the end of a drag (`flush`), so that a
+ * reload or a copied address has the last state. A rewrite still waiting when the page is
+ * left is done at once too, for the history entry that Back returns to.
+ */
+export class HashWriter {
+  /** @param {() => string} encode  the hash of the state in effect */
+  constructor(encode, interval) {
+    this.encode = encode;
+    this.interval = interval;
+    this.at = -Infinity;
+    this.timer = null;
+    window.addEventListener('pagehide', () => this.flush());
+  }
+
+  /** The state changed: the hash is rewritten now, or within `interval` ms if `throttled`. */
+  write({ throttled }) {
+    const wait = throttled ? this.interval - (performance.now() - this.at) : 0;
+    if (wait <= 0) this.now();
+    else this.timer ??= setTimeout(() => this.now(), wait);
+  }
+
+  /** A rewrite still waiting is done now. */
+  flush() {
+    if (this.timer !== null) this.now();
+  }
+
+  now() {
+    clearTimeout(this.timer);
+    this.timer = null;
+    this.at = performance.now();
+    history.replaceState(null, '', this.encode());
+  }
 }

@@ -149,12 +149,33 @@ test('an idle page asks for no animation frames; an edit or Play starts them aga
   await expect.poll(() => page.evaluate(() => window.vibromotor.schematic.t)).not.toBe(t0);
 });
 
-test('the schematic animates when played (JS drives the render loop)', async ({ page }) => {
+test('the schematic animates when played (JS drives the render loop), and a cursor follows it over the histories', async ({ page }) => {
   await open(page);
+  const cursors = page.locator('.canvas-wrap .cursor');
+  await expect(cursors).toHaveCount(5);
+  // Before any playback, at t = 0, there is no cursor to see.
+  expect(await cursors.evaluateAll((lines) => lines.filter((l) => !l.hidden).length)).toBe(0);
   const before = await canvasInfo(page, 'schematic');
   await page.locator('#anim-play').click();
   await expect(page.locator('#anim-play')).toHaveAttribute('aria-pressed', 'true');
   await expect.poll(async () => (await canvasInfo(page, 'schematic')).digest, { message: 'the schematic moves' }).not.toBe(before.digest);
+  // All five lines stand at one x inside the plot of the history under them, and move on.
+  const where = () =>
+    page.evaluate(() =>
+      [...document.querySelectorAll('.canvas-wrap .cursor')].map((l) => {
+        const c = l.parentElement.querySelector('canvas').getBoundingClientRect();
+        const x = l.getBoundingClientRect().left - c.left;
+        return { shown: !l.hidden, x, width: c.width };
+      }),
+    );
+  await expect.poll(async () => (await where()).every((w) => w.shown)).toBe(true);
+  const first = await where();
+  for (const w of first) {
+    expect(w.x).toBeCloseTo(first[0].x, 0);
+    expect(w.x).toBeGreaterThan(0.04 * w.width); // right of the y axis's labels
+    expect(w.x).toBeLessThan(w.width);
+  }
+  await expect.poll(async () => (await where())[0].x, { message: 'the cursor moves' }).not.toBeCloseTo(first[0].x, 0);
   await page.locator('#anim-play').click();
   await expect(page.locator('#anim-play')).toHaveAttribute('aria-pressed', 'false');
 });
