@@ -3,8 +3,9 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
+use vibromotor::integrals::Integrals;
 use vibromotor::known::paper;
-use vibromotor::newmark::{Integrals, Stepper};
+use vibromotor::newmark::Stepper;
 use vibromotor::{characteristics, sweep, Grid, Settings};
 
 const STEPS: u64 = 1_000_000;

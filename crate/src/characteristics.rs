@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::integrals::Integrals;
 use crate::model::Params;
-use crate::newmark::Integrals;
 
 /// What the engine reports for one frequency ω: the paper's characteristics (8)–(12) over one
 /// steady period T = 2π/ω, the work each damper dissipates in it, and how it was computed.

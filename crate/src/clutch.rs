@@ -8,8 +8,8 @@
 //! grid stays a whole number of steps per period and the scheme keeps second order.
 
 use crate::error::Error;
+use crate::integrals::Integrals;
 use crate::model::Params;
-use crate::newmark::Integrals;
 use crate::settings::Settings;
 use nalgebra::{DMatrix, DVector};
 

@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::clutch::Clutch;
 use crate::error::Error;
+use crate::integrals::Integrals;
 use crate::model::{check, Params};
-use crate::newmark::Integrals;
 use crate::settings::{Model, Settings, SwitchRule};
 use crate::steady::Penalty;
 

@@ -12,6 +12,7 @@ pub mod charts;
 pub mod clutch;
 pub mod error;
 pub mod history;
+pub mod integrals;
 pub mod known;
 mod math;
 pub mod model;

@@ -16,6 +16,7 @@
 
 use nalgebra::{Matrix2, SMatrix};
 
+use crate::integrals::{Integrals, Trapezoid};
 use crate::model::Params;
 
 /// The dynamic state of the scheme: time, displacements, velocities and accelerations, and the
@@ -63,119 +64,6 @@ struct Affine {
     a: [[f64; 5]; 5],
     load: [f64; 5],
     force: [f64; 5],
-}
-
-/// Sums, over the steps taken, of the trapezoidal-rule integrals the characteristics need.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Integrals {
-    /// ∫ du1/dt · sin ωt dt.
-    pub v1_sin: f64,
-    /// ∫ (du1/dt)² dt.
-    pub v1_sq: f64,
-    /// ∫ (du2/dt)² dt.
-    pub v2_sq: f64,
-    /// ∫ s·(du1/dt − du2/dt)² dt, s the coupling switch.
-    pub w_sq_engaged: f64,
-    /// Time spent with the coupling engaged.
-    pub engaged_time: f64,
-    /// Substeps taken besides the whole steps, to locate and cross switches: part of the work.
-    pub substeps: u64,
-}
-
-impl Integrals {
-    /// Adds the trapezoidal rule over one step (or substep) from `a` to `b`; `half` is half its
-    /// length, `engaged` its mode.
-    #[inline(always)]
-    pub fn add_piece(&mut self, a: &State, b: &State, half: f64, engaged: bool) {
-        self.v1_sin += half * (a.v1 * a.sin + b.v1 * b.sin);
-        self.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);
-        self.v2_sq += half * (a.v2 * a.v2 + b.v2 * b.v2);
-        if engaged {
-            let (wa, wb) = (a.v1 - a.v2, b.v1 - b.v2);
-            self.w_sq_engaged += half * (wa * wa + wb * wb);
-            self.engaged_time += 2.0 * half;
-        }
-    }
-}
-
-/// The trapezoidal rule over consecutive whole steps of one size, summed the cheap way: each
-/// step adds its end values once, and each unbroken stretch of steps adds half its first
-/// values and takes off half its last (h·Σ fᵢ − h/2·(f₀ − fₙ) is the rule). That halves the
-/// rule's arithmetic in the step loop; split steps are integrated piece by piece instead.
-#[derive(Debug, Clone, Copy, Default)]
-struct Trapezoid {
-    /// Σ of (v1·sin, v1², v2², w²) at the ends of whole steps, w² only where engaged.
-    ends: [f64; 4],
-    /// Σ of the ±½-weighted stretch ends, in the same order.
-    edges: [f64; 4],
-    engaged_steps: u64,
-}
-
-/// The integrands that every step has, whatever its mode: v1·sin ωt, v1², v2².
-#[inline(always)]
-fn integrands(s: &State) -> [f64; 3] {
-    [s.v1 * s.sin, s.v1 * s.v1, s.v2 * s.v2]
-}
-
-impl Trapezoid {
-    /// Starts the rule at `s`, the first stretch opening there.
-    #[inline(always)]
-    fn open(s: &State) -> Self {
-        let mut rule = Self::default();
-        rule.reopen(s);
-        rule
-    }
-
-    /// Opens a stretch of whole steps at `s`.
-    #[inline(always)]
-    fn reopen(&mut self, s: &State) {
-        for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
-            *edge += f;
-        }
-    }
-
-    /// Closes the stretch of whole steps ending at `s`; `engaged_run` tells whether the steps
-    /// just before `s` were engaged ones, whose stretch of w² closes there too.
-    #[inline(always)]
-    fn close(&mut self, s: &State, engaged_run: bool) {
-        for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
-            *edge -= f;
-        }
-        if engaged_run {
-            let w = s.v1 - s.v2;
-            self.edges[3] -= w * w;
-        }
-    }
-
-    /// Adds the whole step from `a` to `b` in mode `engaged`; `engaged_run` tells whether the
-    /// step before it was a whole engaged step.
-    #[inline(always)]
-    fn add_step(&mut self, a: &State, b: &State, engaged: bool, engaged_run: bool) {
-        for (end, f) in self.ends.iter_mut().zip(integrands(b)) {
-            *end += f;
-        }
-        if engaged != engaged_run {
-            // A stretch of engaged steps opens or closes at a.
-            let w = a.v1 - a.v2;
-            self.edges[3] += if engaged { w * w } else { -(w * w) };
-        }
-        if engaged {
-            let w = b.v1 - b.v2;
-            self.ends[3] += w * w;
-            self.engaged_steps += 1;
-        }
-    }
-
-    /// Adds the rule's integrals to `sums`, the steps being `dt` long.
-    #[inline(always)]
-    fn finish(&self, sums: &mut Integrals, dt: f64) {
-        let rule = |k: usize| dt * self.ends[k] + 0.5 * dt * self.edges[k];
-        sums.v1_sin += rule(0);
-        sums.v1_sq += rule(1);
-        sums.v2_sq += rule(2);
-        sums.w_sq_engaged += rule(3);
-        sums.engaged_time += dt * self.engaged_steps as f64;
-    }
 }
 
 /// A piece of a run, as the steady-state solver needs it to build the period map's Jacobian.

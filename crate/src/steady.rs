@@ -23,8 +23,9 @@ use nalgebra::SVector;
 
 use crate::characteristics::Characteristics;
 use crate::error::Error;
+use crate::integrals::Integrals;
 use crate::model::Params;
-use crate::newmark::{Integrals, Segment, StepMatrix, Stepper};
+use crate::newmark::{Segment, StepMatrix, Stepper};
 use crate::settings::{Settings, SwitchRule};
 
 /// One period integrator: the penalty model or the ideal clutch.

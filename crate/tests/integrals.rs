@@ -4,8 +4,9 @@
 //! `Integrals::add_piece`, and for a split step the pieces the stepper integrates itself.
 #![cfg(not(target_arch = "wasm32"))] // Native only: the wasm build is pinned by the golden test.
 
+use vibromotor::integrals::Integrals;
 use vibromotor::known::{paper, sensible};
-use vibromotor::newmark::{Integrals, Segment, Stepper};
+use vibromotor::newmark::{Segment, Stepper};
 use vibromotor::Params;
 
 /// Runs `steps` steps from the initial state in one call of `advance`, and one step at a time

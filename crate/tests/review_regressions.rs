@@ -2,8 +2,8 @@
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::clutch::{Clutch, ClutchState};
+use vibromotor::integrals::Integrals;
 use vibromotor::known::paper;
-use vibromotor::newmark::Integrals;
 use vibromotor::{characteristics, Model, Params, Settings};
 
 #[test]
