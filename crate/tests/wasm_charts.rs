@@ -124,6 +124,21 @@ fn bad_parameter_is_refused_with_a_readable_message_and_the_old_value_stays() {
     assert!(message(err).contains("dt must be > 0"));
     let err = sim.run_history(-1.0, 100).unwrap_err();
     assert!(message(err).contains("t_end"));
+
+    // A step budget's refusal carries its numbers for the page's own advice.
+    sim.set_settings(object("max_steps", 1000.0)).unwrap();
+    let err = sim.characteristics().unwrap_err();
+    let error = err.clone().dyn_into::<js_sys::Error>().unwrap();
+    assert_eq!(String::from(error.name()), "StepBudget");
+    let number = |k: &str| {
+        js_sys::Reflect::get(&err, &k.into())
+            .unwrap()
+            .as_f64()
+            .unwrap()
+    };
+    assert_eq!(number("budget"), 1000.0);
+    assert!(number("needed") > 1000.0, "needed {}", number("needed"));
+    assert!(message(err).contains("over the budget of 1000"));
 }
 
 #[wasm_bindgen_test]
@@ -169,5 +184,5 @@ fn characteristics_object_has_every_field_and_the_overlay_runs_the_other_model()
     assert_eq!(bound.as_f64(), Some(f64::INFINITY));
     sim.run_history(100.0, 500).unwrap();
     let o = sim.overlay_series();
-    assert!(!o.is_empty() && o.len() % 6 == 0);
+    assert!(!o.is_empty() && o.len().is_multiple_of(6));
 }

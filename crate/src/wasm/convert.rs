@@ -7,9 +7,18 @@ use crate::{
     history, Characteristics, Error, History, Initial, Model, Params, Settings, WarmStart,
 };
 
-/// An engine error as a JavaScript `Error` carrying the engine's readable message.
+/// An engine error as a JavaScript `Error` carrying the engine's readable message. A step
+/// budget's also carries its numbers (`name` "StepBudget", `needed`, `budget`), so the page can
+/// give advice that fits its own controls.
 pub(super) fn js_error(e: Error) -> JsValue {
-    js_sys::Error::new(&e.to_string()).into()
+    let error = js_sys::Error::new(&e.to_string());
+    if let Error::StepBudget { needed, budget } = e {
+        error.set_name("StepBudget");
+        let set = |k: &str, v: f64| js_sys::Reflect::set(&error, &k.into(), &v.into());
+        // Setting a property of a fresh Error cannot fail; were it to, the message still holds.
+        let _ = set("needed", needed).and(set("budget", budget as f64));
+    }
+    error.into()
 }
 
 /// A JavaScript `Error` with the given message.
