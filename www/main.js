@@ -100,13 +100,25 @@ async function main() {
     return Math.min(most, Math.max(affordable, steady));
   }
 
-  /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
-  function run(s) {
+  /** Pushes a state's inputs into the simulator; throws the engine's Error if one is bad. */
+  function pushInputs(s) {
     sim.set_params(paramsOf(s));
     sim.set_settings(settingsOf(s));
     sim.set_omega(s.omega);
     sim.set_overlay(s.model === 'both');
+  }
+
+  // Whether the simulator's results are the last run's, not those of the state in effect: a
+  // run refused before any result was replaced (most are, by the step budget's estimate) is
+  // undone by pushing the old inputs back, without computing the old state again.
+  let resultsReplaced = false;
+
+  /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
+  function run(s) {
+    resultsReplaced = false;
+    pushInputs(s);
     const chars = sim.characteristics();
+    resultsReplaced = true;
     const periods = historyPeriods(s, chars);
     const period = (2 * Math.PI) / s.omega;
     const width = $('chart-u1').width || 1000;
@@ -116,14 +128,27 @@ async function main() {
     return { summary, chars, overlayChars: sim.overlay_characteristics(), periods };
   }
 
+  /**
+   * A refusal of state `s` in the page's words: the engine's message, except that a step
+   * budget's advice names what the page lets one change (with the automatic time step "use a
+   * larger time step" is no advice: the chatter bound sets it).
+   */
+  function refusalOf(e, s) {
+    if (e?.name !== 'StepBudget') return messageOf(e);
+    const steps = (x) => Math.round(x).toLocaleString('en');
+    const advice = s.dtAuto
+      ? 'the automatic time step stays under the chatter bound 2μ/(λ(1+μ)), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'
+      : 'a larger time step needs fewer';
+    const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
+    return `this needs about ${steps(e.needed)} integration steps, over the page's budget of ${steps(e.budget)}: ${advice}${periods}`;
+  }
+
   /** Validates one field of a candidate without running it; returns an error text or null. */
   function check(name, s) {
     const own = pageCheck(name, s[name], s);
     if (own) return own;
     try {
-      sim.set_params(paramsOf(s));
-      sim.set_settings(settingsOf(s));
-      sim.set_omega(s.omega);
+      pushInputs(s);
       return null;
     } catch (e) {
       return messageOf(e);
@@ -140,11 +165,12 @@ async function main() {
       r = run(next);
     } catch (e) {
       try {
-        result = run(state);
+        if (resultsReplaced) result = run(state);
+        else pushInputs(state);
       } catch {
         // The state in effect was accepted before; should it fail now, the old charts stay.
       }
-      return messageOf(e);
+      return refusalOf(e, next);
     }
     state = next.periods === r.periods ? next : { ...next, periods: r.periods };
     result = r;
@@ -176,33 +202,53 @@ async function main() {
     editWork.ms += performance.now() - t0;
   }
 
+  // A typed value takes effect keystroke by keystroke, so `typedFrom` keeps the state from
+  // before the field's typing began: a text refused or unreadable falls back to it, and so does
+  // Escape. Else the prefix typed so far would stay in effect ("1e9", over the step budget,
+  // would leave λ = 1; "-0.1" for h₁ would leave h₁ = 0).
+  let typedFrom = null; // { name, state }
+  document.addEventListener('change', () => (typedFrom = null)); // the field was left or Entered
+
+  /** The fields an edit of `name` changes: h₂ follows h₁ (and back) under "same friction". */
+  const fieldsOf = (name) => (state.sameH && (name === 'h1' || name === 'h2') ? [name, name === 'h1' ? 'h2' : 'h1'] : [name]);
+
+  /** Puts `value` into `name` (and its twin); null when it took effect, else why not. */
+  function tryValue(name, value) {
+    const next = { ...state };
+    for (const n of fieldsOf(name)) next[n] = value;
+    // A number of periods typed or slid is the user's choice, no longer the automatic one.
+    if (name === 'periods') next.periodsAuto = false;
+    return pageCheck(name, value, next) ?? attempt(next, fieldsOf(name));
+  }
+
+  /** Back to the state before this field's typing, if the typing changed it. */
+  function untype(name) {
+    if (typedFrom?.name !== name) return;
+    const back = { ...state, periodsAuto: typedFrom.state.periodsAuto };
+    for (const n of fieldsOf(name)) back[n] = typedFrom.state[n];
+    if (fieldsOf(name).some((n) => back[n] !== state[n]) || back.periodsAuto !== state.periodsAuto) attempt(back, fieldsOf(name));
+    for (const n of fieldsOf(name)) panel.show(n, state[n], { keepField: n === name });
+  }
+
   function applyEdit(name, value, raw) {
     if (value === undefined) {
+      // Escape.
+      untype(name);
+      typedFrom = null;
       panel.show(name, state[name]);
       panel.message(name, '');
       return;
     }
-    if (value === null) {
-      panel.message(name, `${labelOf(name)}: “${raw}” is not a number. Still using ${state[name]}.`);
-      return;
-    }
-    const next = { ...state, [name]: value };
-    // A number of periods typed or slid is the user's choice, no longer the automatic one.
-    if (name === 'periods') next.periodsAuto = false;
-    const changed = [name];
-    if (state.sameH && (name === 'h1' || name === 'h2')) {
-      const other = name === 'h1' ? 'h2' : 'h1';
-      next[other] = value;
-      changed.push(other);
-    }
-    const own = pageCheck(name, value, next);
-    const err = own ?? attempt(next, changed);
+    if (raw === null) typedFrom = null; // a slider, a reset
+    else if (typedFrom?.name !== name) typedFrom = { name, state };
+    const err = value === null ? `“${raw}” is not a number` : tryValue(name, value);
     if (err) {
+      untype(name);
       panel.message(name, `${labelOf(name)}: ${err}. Still using ${state[name]}.`);
       panel.show(name, state[name], { keepField: raw !== null });
       return;
     }
-    for (const n of changed) {
+    for (const n of fieldsOf(name)) {
       panel.message(n, '');
       panel.show(n, state[n], { keepField: n === name && raw !== null });
     }
@@ -270,6 +316,7 @@ async function main() {
 
   /** Enables what applies: the dt field only with a manual step, the rule only for penalty. */
   function refreshPanel() {
+    periodsAuto.checked = state.periodsAuto; // typing N turns it off
     panel.enable('dt', !state.dtAuto);
     if (state.dtAuto && result) panel.show('dt', result.summary.dt);
     if (state.periodsAuto) panel.show('periods', state.periods);
@@ -291,8 +338,8 @@ async function main() {
     return { ...out, sameH: true };
   };
   $('preset-defaults').addEventListener('click', () => applyState(paperParams(state), ['mu']));
-  $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 0.1 }, ['mu']));
-  $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(defaults), omega: 3 }, ['mu']));
+  $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(state), omega: 0.1 }, ['mu']));
+  $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(state), omega: 3 }, ['mu']));
   wireShare(() => state);
 
   // The curves, computed by the worker pool.
@@ -313,7 +360,11 @@ async function main() {
       schedule();
     },
     onError: (message) => {
+      // The curves of the parameters before are no curves of these: they go, rather than
+      // stand (and be exported) under the new parameters.
       sweepError = message;
+      curves = null;
+      dirty.curves = true;
       dirty.warnings = true;
     },
     onNotice: (message) => {
@@ -344,11 +395,12 @@ async function main() {
   };
 
   // Restore the state from the URL hash: each field checked on its own, bad ones reported.
+  const FLAG_KEYS = ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
   function restoreFromHash() {
     if (!location.hash || location.hash === '#') return;
     const { values, bad } = decodeHash(location.hash);
     let next = { ...defaults };
-    for (const k of ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto']) if (k in values) next[k] = values[k];
+    for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
     for (const c of CONTROLS) {
       if (!(c.name in values)) continue;
       const cand = { ...next, [c.name]: values[c.name] };
@@ -356,14 +408,35 @@ async function main() {
       if (err) bad.push({ name: c.name, raw: String(values[c.name]), reason: err });
       else next = cand;
     }
-    if (next.h1 !== next.h2) next.sameH = false;
-    const err = attempt(next, ['mu']);
-    if (err) {
-      bad.push({ name: 'the link as a whole', raw: location.hash.slice(0, 80), reason: err });
-      attempt({ ...defaults }, ['mu']);
+    const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
+    next = sameness(next);
+    if (attempt(next, ['mu'])) {
+      // Each value passed on its own, but together they are refused (mostly by the step
+      // budget): the link's values are added to its choices one at a time, each kept if the
+      // whole still runs, so one costly value does not throw the rest away.
+      const runs = (s) => {
+        try {
+          run(s);
+          return null;
+        } catch (e) {
+          return refusalOf(e, s);
+        }
+      };
+      let kept = { ...defaults };
+      for (const k of FLAG_KEYS) kept[k] = next[k];
+      if (runs(kept)) kept = { ...defaults };
+      for (const c of CONTROLS) {
+        if (!(c.name in values) || next[c.name] === kept[c.name]) continue;
+        const cand = sameness({ ...kept, [c.name]: next[c.name] });
+        const err = runs(cand);
+        if (err) bad.push({ name: c.name, raw: String(values[c.name]), reason: err });
+        else kept = cand;
+      }
+      attempt(kept, ['mu']);
     }
+    const notice = $('url-notice');
+    notice.hidden = true;
     if (bad.length) {
-      const notice = $('url-notice');
       notice.hidden = false;
       notice.replaceChildren(
         el('strong', { text: 'Some values in the link could not be used; the defaults stand in for them: ' }),
@@ -393,7 +466,7 @@ async function main() {
 
   wireAnimation(schematic);
 
-  wireExports({ sim, getState: () => state, getCurves: () => curves });
+  wireExports({ sim, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
 
   let curvesKey = null; // what the curves were last drawn from
   // The URL hash follows the state; during a drag it is rewritten at most every HASH_INTERVAL
@@ -464,6 +537,7 @@ async function main() {
       const size = Object.values(CURVE_IDS).map((id) => `${$(id).width}x${$(id).height}`).join();
       if (key !== curvesKey?.key || curves !== curvesKey?.curves || size !== curvesKey?.size) {
         curvesKey = { key, curves, size };
+        $('export-sweep-csv').disabled = !curves;
         const empty = new Float64Array(0);
         const cv = curves;
         for (const [kind, id] of Object.entries(CURVE_IDS)) {
@@ -495,6 +569,12 @@ async function main() {
   window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };
 
   restoreFromHash();
+  // A link pasted into the address bar of this open page, or Back to an earlier hash, is
+  // followed too (the page's own rewrites use replaceState, which fires no hashchange).
+  window.addEventListener('hashchange', () => {
+    restoreFromHash();
+    syncAll();
+  });
   if (!result) attempt({ ...state }, ['mu']);
   syncAll();
   draw({ all: true });

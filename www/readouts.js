@@ -4,18 +4,19 @@
  * for scripts and tests; its text is rounded for people.
  */
 import { el } from './controls.js';
+import { MAIN_THREAD_STEPS } from './defs.js';
 
 /** Four significant digits, exponent form for very small or large magnitudes. */
 export function fmt(x) {
   if (typeof x !== 'number') return String(x);
   if (!Number.isFinite(x)) return Number.isNaN(x) ? 'undefined (NaN)' : x > 0 ? '∞' : '−∞';
   const a = Math.abs(x);
-  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(3).replace('-', '−');
-  return x.toPrecision(4).replace('-', '−');
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(3).replaceAll('-', '−');
+  return x.toPrecision(4).replaceAll('-', '−');
 }
 
 /** A number to four significant digits without trailing zeros, as a control shows it. */
-const short = (x) => String(Number(x.toPrecision(4))).replace('-', '−');
+const short = (x) => String(Number(x.toPrecision(4))).replaceAll('-', '−');
 
 /** Legend names of the primary and the overlaid model, as the charts use them. */
 export function modelNames(state) {
@@ -38,7 +39,7 @@ export function showReadouts(result, state) {
   put('out-a-v', c.a_v);
   put('out-eta', c.eta);
   put('out-periods', c.periods, `${c.periods}${c.converged ? '' : ' (not steady)'}`);
-  put('out-energy-residual', c.energy_residual, c.energy_residual.toExponential(1).replace('-', '−'));
+  put('out-energy-residual', c.energy_residual, c.energy_residual.toExponential(1).replaceAll('-', '−'));
   put('out-dt', c.dt);
   put('out-chatter-bound', c.chatter_bound);
   const o = result.overlayChars;
@@ -83,15 +84,25 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   const sweepMisses = curves ? unsteady(curves.primary) + unsteady(curves.overlay) : 0;
   if (notSteady.length || sweepMisses) {
     const parts = [];
-    if (notSteady.length) {
-      const computed = Math.max(...notSteady.map((x) => x.periods));
+    // Fewer periods than allowed were computed: the step budget, not the period cap, stopped
+    // the run, and allowing more periods would change nothing.
+    const computed = notSteady.length ? Math.max(...notSteady.map((x) => x.periods)) : 0;
+    const byBudget = notSteady.length > 0 && computed < state['max-periods'];
+    if (byBudget) {
+      parts.push(
+        `At ω = ${fmt(state.omega)} the motion did not settle into a steady period within the page's step budget ` +
+          `(${MAIN_THREAD_STEPS.toLocaleString('en')} steps: ${computed} periods at this time step), so the values shown are those of the last period computed. ` +
+          'Light damping (small h₁, h₂) makes the motion settle slowly; without any it never does.',
+      );
+    } else if (notSteady.length) {
       parts.push(
         `At ω = ${fmt(state.omega)} the motion did not settle into a steady period in the ${computed} periods computed ` +
           `(at most ${state['max-periods']} are allowed), so the values shown are those of the last period computed.`,
       );
     }
     if (sweepMisses) parts.push(`${sweepMisses} point(s) of the curves did not reach the steady state either.`);
-    items.push([parts.join(' '), button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods)]);
+    const more = byBudget && !sweepMisses ? null : button('fix-more-periods', `Allow more periods (${Math.min(1000000, state['max-periods'] * 4)})`, fixes.morePeriods);
+    items.push([parts.join(' '), more]);
   }
   // η above 1 looks like a broken engine; it is eq. (12) where f₂ does work on mass 2, and the
   // page says so. The text holds no number, so a drag does not make the live region repeat it.

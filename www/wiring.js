@@ -47,19 +47,26 @@ export function wireAnimation(schematic) {
 }
 
 /** The CSV buttons of the history and of the curves. */
-export function wireExports({ sim, getState, getCurves }) {
+export function wireExports({ sim, getState, getCurves, getSummary }) {
   const stamp = () => `state ${encodeHash(getState())}`;
   $('export-history-csv').addEventListener('click', () => {
     const names = modelNames(getState());
+    const { samples, stride, dt } = getSummary();
     const text = historyCsv(sim.history_series(), sim.overlay_series(), {
-      header: [`vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`, stamp(), 'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts'],
+      header: [
+        `vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`,
+        stamp(),
+        `${samples} samples, one every ${stride} time step(s) of dt = ${dt} (as drawn; the drawing's width sets the sampling)`,
+        'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts',
+      ],
     });
     download('vibromotor-history.csv', new Blob([text], { type: 'text/csv' }));
   });
   $('export-sweep-csv').addEventListener('click', () => {
     const curves = getCurves();
-    if (!curves) return;
-    const text = sweepCsv(curves, modelNames(getState()), { header: ['vibromotor characteristics against omega', stamp()] });
+    if (!curves) return; // the button is disabled then
+    const grid = `${curves.omegas.length} points of omega, ${curves.stage} grid${curves.stage === 'coarse' ? ' (the refined curves were still being computed)' : ''}`;
+    const text = sweepCsv(curves, modelNames(getState()), { header: ['vibromotor characteristics against omega', stamp(), grid] });
     download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
   });
 }

@@ -19,9 +19,14 @@ test('the presets set the paper\'s values (13)-(14), and ω = 0.1 / 3 for Fig. 1
   };
 
   await messUp();
+  // The page's own choices stay: a lecture's overlay of the clutch survives the presets.
+  await page.locator('#param-model').selectOption('both');
+  await page.locator('#param-window').selectOption('2');
   let before = await readouts(page);
   await page.locator('#preset-fig2').click();
   await expect(page.locator('#param-omega')).toHaveValue('3');
+  await expect(page.locator('#param-model')).toHaveValue('both');
+  await expect(page.locator('#param-window')).toHaveValue('2');
   expect(await fields(page, Object.keys(PAPER))).toEqual(PAPER);
   await readoutsChange(page, before);
   expectAgreement(await readouts(page), native(3));
@@ -84,6 +89,9 @@ test('a reload right after a drag ends, or right after typing, restores the last
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   await expect(page.locator('#param-mu')).toHaveValue(dragged);
+  // The workers have loaded their module and wasm once a sweep is done: a reload while they
+  // still fetch them aborts those requests, which the fixture reports as errors.
+  await sweepDone(page);
 
   await page.locator('#param-h1').fill('0.3'); // input events only, no change (no blur)
   await page.evaluate(() => new Promise(requestAnimationFrame));
@@ -187,6 +195,7 @@ test('the time-history CSV downloads with its header and one row per sample', as
   expect(comments.join('\n')).toContain('omega=3');
   expect(rows[0]).toBe('t,u1,u2,v1,v2,engaged');
   const samples = await page.evaluate(() => window.vibromotor.sim.history_series().length / 6);
+  expect(comments.join('\n')).toMatch(new RegExp(`# ${samples} samples, one every \\d+ time step`));
   expect(samples).toBeGreaterThan(100);
   expect(rows.length - 1).toBe(samples);
   const data = rows.slice(1).map((r) => r.split(',').map(Number));
@@ -206,6 +215,7 @@ test('the curves CSV downloads with its header and one row per ω point and mode
   const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sweep-csv').click()]);
   const text = readFileSync(await download.path(), 'utf8');
   const rows = text.trimEnd().split('\n').filter((l) => !l.startsWith('#'));
+  expect(text).toContain('37 points of omega, refined grid');
   const header = rows[0].split(',');
   expect(header[0]).toBe('model');
   for (const f of ['omega', 'mean_v2', 'a_n', 'a_v', 'eta']) expect(header).toContain(f);

@@ -1,0 +1,99 @@
+// The edit flow where it can go wrong: text typed keystroke by keystroke and then refused, a
+// link with one costly value, a link pasted into the open page, curves that cannot be computed,
+// and a run that the step budget stops.
+import { test, expect, open, readouts, native, expectAgreement, sweepDone, PAPER } from './helpers.mjs';
+
+/** Types into a field key by key, as a person does: every prefix is an input of its own. */
+async function typeKeys(page, name, text) {
+  const field = page.locator(`#param-${name}`);
+  await field.click();
+  await field.press('Control+A');
+  await field.pressSequentially(String(text));
+}
+
+test('a typed value that is refused falls back to the value before the typing, not to its prefix', async ({ page }) => {
+  await open(page);
+  const good = await readouts(page);
+  // "1" is a valid λ, "1e9" is over the step budget: λ = 1 must not stay in effect.
+  await typeKeys(page, 'lambda', '1e9');
+  const msg = page.locator('#msg-lambda');
+  await expect(msg).toContainText('Still using 100.');
+  await expect(msg).toContainText('the automatic time step stays under the chatter bound'); // advice that fits the page
+  await expect(page.locator('#param-lambda')).toHaveValue('1e9'); // the text stays, to be corrected
+  expect(await page.evaluate(() => window.vibromotor.state.lambda)).toBe(100);
+  expect(await readouts(page)).toEqual(good);
+  // "-0" is a valid h₁ (and h₂, the same friction), "-0.1" is not.
+  await typeKeys(page, 'h1', '-0.1');
+  await expect(page.locator('#msg-h1')).toContainText('Still using 0.1.');
+  expect(await page.evaluate(() => [window.vibromotor.state.h1, window.vibromotor.state.h2])).toEqual([0.1, 0.1]);
+  expect(await readouts(page)).toEqual(good);
+  // Escape takes back what the typing did.
+  await typeKeys(page, 'mu', '5');
+  await expect.poll(() => page.evaluate(() => window.vibromotor.state.mu)).toBe(5);
+  await page.locator('#param-mu').press('Escape');
+  await expect(page.locator('#param-mu')).toHaveValue(String(PAPER.mu));
+  expect(await page.evaluate(() => window.vibromotor.state.mu)).toBe(PAPER.mu);
+  expectAgreement(await readouts(page), native(0.1));
+});
+
+test('typing N turns "automatic N" off, and ticking it again turns it on', async ({ page }) => {
+  await open(page);
+  const auto = page.locator('#param-periods-auto');
+  await expect(auto).toBeChecked();
+  await typeKeys(page, 'periods', '9');
+  await expect(page.locator('#history-info')).toContainText('9 periods of');
+  await expect(auto).not.toBeChecked();
+  await auto.check();
+  await expect(page.locator('#history-info')).toContainText('(automatic N)');
+});
+
+test('a link with one value over the step budget keeps the rest of its values', async ({ page }) => {
+  await open(page, '#h1=0.3&mu=3&lambda=1e9');
+  const notice = page.locator('#url-notice');
+  await expect(notice).toBeVisible();
+  await expect(notice).toContainText('λ');
+  await expect(notice).toContainText('1000000000');
+  await expect(notice).not.toContainText('the link as a whole');
+  await expect(page.locator('#param-h1')).toHaveValue('0.3');
+  await expect(page.locator('#param-mu')).toHaveValue('3');
+  await expect(page.locator('#param-lambda')).toHaveValue('100');
+  expectAgreement(await readouts(page), native(0.1, { h1: 0.3, h2: 0.1, mu: 3 }));
+});
+
+test('a link pasted into the open page, and Back, are followed', async ({ page }) => {
+  await open(page);
+  await page.evaluate(() => (location.hash = '#omega=3&mu=2.5'));
+  await expect(page.locator('#param-omega')).toHaveValue('3');
+  await expect(page.locator('#param-mu')).toHaveValue('2.5');
+  expectAgreement(await readouts(page), native(3, { mu: 2.5 }));
+  await page.evaluate(() => (location.hash = '#omega=0.7'));
+  await expect(page.locator('#param-omega')).toHaveValue('0.7');
+  await expect(page.locator('#param-mu')).toHaveValue('2'); // a link sets what it holds, the rest is default
+  await page.goBack();
+  await expect(page.locator('#param-omega')).toHaveValue('3');
+  expectAgreement(await readouts(page), native(3, { mu: 2.5 }));
+});
+
+test('curves that cannot be computed are cleared, not left standing under the new parameters', async ({ page }) => {
+  await open(page);
+  await sweepDone(page);
+  await expect(page.locator('#export-sweep-csv')).toBeEnabled();
+  // n₁ = 0 (no spring) at the lowest ω of the curves needs more steps than a sweep's budget.
+  await typeKeys(page, 'n1', '0');
+  await expect(page.locator('#warnings')).toContainText('The curves could not be computed', { timeout: 30_000 });
+  await expect(page.locator('#box-eta')).toHaveAttribute('data-sweep-state', 'error');
+  expect(await page.evaluate(() => window.vibromotor.curves)).toBeNull();
+  await expect(page.locator('#export-sweep-csv')).toBeDisabled();
+  // And they come back with parameters that work.
+  await typeKeys(page, 'n1', '1');
+  await sweepDone(page);
+  await expect(page.locator('#export-sweep-csv')).toBeEnabled();
+});
+
+test('a run stopped by the step budget says so, rather than blame the period limit', async ({ page }) => {
+  await open(page, '#h1=0&h2=0');
+  const warnings = page.locator('#warnings');
+  await expect(warnings).toContainText("within the page's step budget");
+  await expect(warnings).not.toContainText('are allowed');
+  await expect(page.locator('#out-periods')).toContainText('not steady');
+});
