@@ -186,3 +186,32 @@ fn characteristics_object_has_every_field_and_the_overlay_runs_the_other_model()
     let o = sim.overlay_series();
     assert!(!o.is_empty() && o.len().is_multiple_of(6));
 }
+
+#[wasm_bindgen_test]
+fn a_title_too_wide_for_its_canvas_gives_way_to_a_shorter_form() {
+    use plotters::prelude::*;
+    use vibromotor::charts::{backend, fitting, shortened};
+    let title = "u1 — displacement of mass 1 (the vibrating mass)";
+    assert_eq!(
+        shortened(title),
+        [title, "u1 — displacement of mass 1", "u1"]
+    );
+    assert_eq!(shortened("u1"), ["u1", "u1", "u1"]);
+    let font = TextStyle::from((FontFamily::SansSerif, 17.0).into_font());
+    let fits = |width: u32| {
+        let root = backend(canvas(width, 100)).unwrap().into_drawing_area();
+        fitting(&root, &shortened(title), &font, 6).to_string()
+    };
+    // Measured on one line, however narrow the window: about 0.5 em a character.
+    let probe = backend(canvas(300, 100)).unwrap().into_drawing_area();
+    let (w, h) = probe.estimate_text_size(title, &font).unwrap();
+    assert!(
+        (300..600).contains(&w) && (15..30).contains(&h),
+        "{w} × {h}"
+    );
+    assert_eq!(fits(1200), title);
+    assert_eq!(fits(260), "u1 — displacement of mass 1");
+    assert_eq!(fits(60), "u1");
+    // Nothing fits: the shortest form, rather than nothing.
+    assert_eq!(fits(10), "u1");
+}

@@ -1,4 +1,5 @@
-//! The drawing backend: plotters-canvas, with text sizes cached and lines batched.
+//! The drawing backend: plotters-canvas, with texts measured by the canvas (and cached) and
+//! lines batched.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -41,10 +42,12 @@ thread_local! {
 /// The canvas backend of plotters-canvas, with the sizes of texts cached and opaque lines of
 /// one style stroked together.
 ///
-/// Why the cache: plotters measures a text (a caption, a legend) by adding a `<span>` to the page and
-/// reading its size, which forces the browser to lay out the whole document, and once more on
-/// the next change. A chart's captions and labels repeat from one redraw to the next, so each
-/// is measured once and then taken from the cache: the same numbers, no layout.
+/// Why the text sizes: plotters measures a text (a caption, a legend) by adding a `<span>` to
+/// the page and reading its size, which forces the browser to lay out the whole document, and
+/// wraps the text where it is wider than the window allows (so a long caption measured small
+/// and was then cut off at both ends). Here the canvas measures it (`measureText`), in the font
+/// it is drawn in; and as a chart's captions and labels repeat from one redraw to the next,
+/// each is measured once and then taken from a cache.
 ///
 /// Why the batching: plotters strokes every grid line, tick and axis on its own (a hundred
 /// per chart, each setting the colour and width again), and the browser pays per stroke, both
@@ -107,6 +110,33 @@ impl Canvas {
             }
         }
         self.context.stroke();
+    }
+
+    /// The size of `text` in device pixels as the canvas draws it: its advance width, and the
+    /// font's ascent plus descent (the line box of a "normal" line height, as plotters' own
+    /// measure gives).
+    fn measure<S: BackendTextStyle>(&self, text: &str, style: &S) -> (u32, u32) {
+        let font = format!(
+            "{} {}px {}",
+            style.style().as_str(),
+            style.size(),
+            style.family().as_str()
+        );
+        let before = self.context.font();
+        self.context.set_font(&font);
+        let metrics = self.context.measure_text(text).ok();
+        self.context.set_font(&before);
+        match metrics {
+            Some(m) => (
+                m.width().ceil() as u32,
+                (m.font_bounding_box_ascent() + m.font_bounding_box_descent()).ceil() as u32,
+            ),
+            // measureText fails only on a detached context; a rough size still lays out.
+            None => (
+                (0.6 * style.size() * text.chars().count() as f64) as u32,
+                (1.2 * style.size()) as u32,
+            ),
+        }
     }
 }
 
@@ -247,7 +277,7 @@ impl DrawingBackend for Canvas {
         if let Some(size) = TEXT_SIZES.with(|c| c.borrow().get(&key).copied()) {
             return Ok(size);
         }
-        let size = self.inner.estimate_text_size(text, style)?;
+        let size = self.measure(text, style);
         TEXT_SIZES.with(|c| {
             let mut c = c.borrow_mut();
             if c.len() >= TEXT_CACHE_LIMIT {

@@ -6,8 +6,9 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, value, Axis,
-    Chart, Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, draw_note, finite_runs, fitting, js_err, padded_range,
+    shortened, simplify, value, Axis, Chart, Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY,
+    TOLERANCE,
 };
 
 /// Which characteristic a curve shows.
@@ -111,11 +112,28 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
         ys.push(v);
         ys.extend(o);
     }
-    let (y0, y1) = padded_range(ys);
+    let (y0, mut y1) = padded_range(ys);
+    // Headroom for the marker's note in the top-left corner, so that no curve runs beneath
+    // it (a resonance peak would otherwise hide behind the values it explains).
+    if curve.marker.is_some() {
+        let lines = if curve.overlay.is_some() { 2.0 } else { 1.0 };
+        let note = f64::from(theme.px(4.0 + 18.0 * lines));
+        let frame = f64::from(theme.px(17.0 + 8.0 + 40.0 + 2.0 * 8.0));
+        let plot = f64::from(root.dim_in_pixel().1) - frame;
+        if plot > 2.0 * note {
+            y1 += (y1 - y0) * note / (plot - note);
+        }
+    }
     let mut builder = ChartBuilder::on(&root);
+    let caption = fitting(
+        &root,
+        &shortened(curve.kind.title()),
+        &theme.font(17.0),
+        theme.px(8.0),
+    );
     builder
         .margin(theme.px(8.0))
-        .caption(curve.kind.title(), theme.font(17.0))
+        .caption(caption, theme.font(17.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(70.0));
     let axis = if curve.log_x {
@@ -179,22 +197,27 @@ fn draw_on(
             )
             .map_err(js_err)?;
         }
-        // The current values, printed in the top-left corner of the plot area.
-        let mut text = format!("ω = {}: {} = {}", value(w), curve.kind.symbol(), value(v));
+        // The current values, in the top-left corner of the plot area; the overlaid model's
+        // on a line of its own, so that the small charts need not cut it off.
+        let mut lines = vec![format!(
+            "ω = {}: {} = {}",
+            value(w),
+            curve.kind.symbol(),
+            value(v)
+        )];
         if let (Some(o), Some((_, _, name))) = (o, curve.overlay) {
-            // The first word of the model's name ("ideal clutch …" → "clutch") keeps the
-            // read-out short enough for the small charts.
+            // The first word of the model's name ("ideal clutch …" → "clutch") is enough.
             let short = if name.contains("clutch") {
                 "clutch"
             } else {
                 "penalty"
             };
-            text.push_str(&format!("  ({short}: {})", value(o)));
+            lines.push(format!("{short}: {}", value(o)));
         }
-        let offset = (theme.px(6.0) as i32, theme.px(4.0) as i32);
-        let label =
-            EmptyElement::at((lo, y1)) + Text::new(text, offset, theme.font(15.0).color(&MARKER));
-        cc.plotting_area().draw(&label).map_err(js_err)?;
+        let at = (theme.px(4.0) as i32, theme.px(2.0) as i32);
+        let font = theme.font(15.0).color(&MARKER);
+        let area = cc.plotting_area().strip_coord_spec();
+        draw_note(&area, at, &font, &lines, theme.px(2.0) as i32)?;
     }
     // Only the large efficiency chart carries a legend: on the small ones it would hide the
     // curves, and the page shows the colours' meaning above the charts.

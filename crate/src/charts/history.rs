@@ -6,8 +6,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_mesh, finite_runs, js_err, padded_range, simplify, Axis, PixelMap, Theme,
-    ENGAGED, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_mesh, finite_runs, fitting, js_err, padded_range, shortened, simplify, Axis,
+    PixelMap, Theme, ENGAGED, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// A series sampled at times `t`.
@@ -90,9 +90,11 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
     }
     let (y0, y1) = padded_range(ys);
 
+    let margin = theme.px(6.0);
+    let caption = fitting(&root, &shortened(chart.title), &theme.font(17.0), margin);
     let mut cc = ChartBuilder::on(&root)
-        .margin(theme.px(6.0))
-        .caption(chart.title, theme.font(17.0))
+        .margin(margin)
+        .caption(caption, theme.font(17.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
         .build_cartesian_2d(Axis::linear(from..to), y0..y1)

@@ -167,6 +167,66 @@ pub fn draw_legend(
     Ok(())
 }
 
+/// Draws `lines` of text with their top left at `(x, y)` of `area`, on a translucent white box
+/// `pad` pixels larger, so that a marker line or a curve beneath does not strike through them.
+pub fn draw_note(
+    area: &DrawingArea<Canvas, plotters::coord::Shift>,
+    (x, y): (i32, i32),
+    font: &TextStyle,
+    lines: &[String],
+    pad: i32,
+) -> Result<(), JsValue> {
+    // Measured by the backend (the canvas), in the font the lines are drawn in.
+    let mut sizes = Vec::with_capacity(lines.len());
+    for line in lines {
+        sizes.push(area.estimate_text_size(line, font).map_err(js_err)?);
+    }
+    let w = sizes.iter().map(|s| s.0).max().unwrap_or(0) as i32;
+    let line_h = sizes.iter().map(|s| s.1).max().unwrap_or(0) as i32;
+    let corners = [
+        (x, y),
+        (x + w + 2 * pad, y + line_h * lines.len() as i32 + 2 * pad),
+    ];
+    area.draw(&Rectangle::new(corners, WHITE.mix(0.8).filled()))
+        .map_err(js_err)?;
+    for (i, line) in lines.iter().enumerate() {
+        let at = (x + pad, y + pad + i as i32 * line_h);
+        area.draw(&Text::new(line.as_str(), at, font))
+            .map_err(js_err)?;
+    }
+    Ok(())
+}
+
+/// The first of `captions` (longest first) that fits across `root` with `margin` pixels each
+/// side, else the last: a narrow canvas (a small window, a zoomed page) gets a shorter title
+/// rather than one cut off at both ends.
+pub fn fitting<'t>(
+    root: &DrawingArea<Canvas, plotters::coord::Shift>,
+    captions: &[&'t str],
+    font: &TextStyle,
+    margin: u32,
+) -> &'t str {
+    let room = root.dim_in_pixel().0.saturating_sub(2 * margin);
+    let fits = |c: &str| {
+        root.estimate_text_size(c, font)
+            .is_ok_and(|(w, _)| w <= room)
+    };
+    captions
+        .iter()
+        .copied()
+        .find(|c| fits(c))
+        .or(captions.last().copied())
+        .unwrap_or_default()
+}
+
+/// A title and its shorter forms: without the parenthesis at its end, then without the
+/// description after " — " ("u1 — displacement of mass 1 (the vibrating mass)" → "u1").
+pub fn shortened(title: &str) -> [&str; 3] {
+    let plain = title.rsplit_once(" (").map_or(title, |(head, _)| head);
+    let symbol = plain.split_once(" — ").map_or(plain, |(head, _)| head);
+    [title, plain, symbol]
+}
+
 /// Turns any drawing error into a readable JavaScript error.
 pub fn js_err<E: std::fmt::Display>(e: E) -> JsValue {
     JsValue::from_str(&format!("drawing failed: {e}"))

@@ -7,8 +7,8 @@ use wasm_bindgen::JsValue;
 use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, finite_runs, js_err, padded_range, simplify, Axis, Corner,
-    PixelMap, Theme, OVERLAY, PRIMARY, TOLERANCE,
+    backend, draw_legend, draw_mesh, finite_runs, fitting, js_err, padded_range, simplify, Axis,
+    Corner, PixelMap, Theme, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// One model's trajectory in the phase plane.
@@ -63,11 +63,19 @@ pub fn draw(
         o.v1.iter().chain(v).copied()
     });
     let (y0, y1) = padded_range(ys);
-    let caption = if primary.steady.is_some() {
-        "Phase portrait of mass 1 (bold: the steady orbit; pale: the run)"
+    let captions: &[&str] = if primary.steady.is_some() {
+        &[
+            "Phase portrait of mass 1 (bold: the steady orbit; pale: the run)",
+            "Phase portrait of mass 1 (bold: steady orbit)",
+            "Phase portrait of mass 1",
+        ]
     } else {
-        "Phase portrait of mass 1 (bold: the last period)"
+        &[
+            "Phase portrait of mass 1 (bold: the last period)",
+            "Phase portrait of mass 1",
+        ]
     };
+    let caption = fitting(&root, captions, &theme.font(16.0), theme.px(6.0));
 
     let mut cc = ChartBuilder::on(&root)
         .margin(theme.px(6.0))
