@@ -268,8 +268,11 @@ export class Schematic {
     const fmt = (x) => (Math.abs(x) >= 1000 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(2) : x.toFixed(3));
     const period = (2 * Math.PI) / d.omega;
     ctx.fillText(`t = ${fmt(s.t)}  (period ${Math.floor(s.t / period) + 1} of ${Math.ceil(d.tEnd / period - 1e-9)})`, 12, 20);
+    // On a white box: the ground's hatching runs beneath them.
+    const lines = [`u₁ = ${fmt(s.u1)}   du₁/dt = ${fmt(s.v1)}`, `u₂ = ${fmt(s.u2)}   du₂/dt = ${fmt(s.v2)}`];
+    ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.fillRect(6, H - 46, Math.max(...lines.map((l) => ctx.measureText(l).width)) + 12, 44);
     ctx.fillStyle = BLUE;
-    ctx.fillText(`u₁ = ${fmt(s.u1)}   du₁/dt = ${fmt(s.v1)}`, 12, H - 30);
-    ctx.fillText(`u₂ = ${fmt(s.u2)}   du₂/dt = ${fmt(s.v2)}`, 12, H - 10);
+    lines.forEach((line, i) => ctx.fillText(line, 12, H - 30 + 20 * i));
   }
 }
