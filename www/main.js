@@ -10,14 +10,14 @@
  */
 import init, * as wasm from './pkg/vibromotor.js';
 import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, control } from './defs.js';
-import { defaultState, paramsOf, settingsOf, encodeHash, decodeHash, pageCheck } from './state.js';
+import { defaultState, paramsOf, settingsOf, encodeHash, linkState, linkStateByParts, pageCheck } from './state.js';
 import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
 import { Schematic } from './schematic.js';
 import { HistoryCursors } from './cursors.js';
 import { addPngButtons } from './export.js';
 import { fit, wireAnimation, wireExports, wireShare, HashWriter } from './wiring.js';
-import { showReadouts, showWarnings, modelNames, fmt, SweepStatus } from './readouts.js';
+import { showReadouts, showWarnings, showLinkNotice, modelNames, fmt, SweepStatus } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
@@ -395,25 +395,10 @@ async function main() {
   };
 
   // Restore the state from the URL hash: each field checked on its own, bad ones reported.
-  const FLAG_KEYS = ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
   function restoreFromHash() {
     if (!location.hash || location.hash === '#') return;
-    const { values, bad } = decodeHash(location.hash);
-    let next = { ...defaults };
-    for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
-    for (const c of CONTROLS) {
-      if (!(c.name in values)) continue;
-      const cand = { ...next, [c.name]: values[c.name] };
-      const err = check(c.name, cand);
-      if (err) bad.push({ name: c.name, raw: String(values[c.name]), reason: err });
-      else next = cand;
-    }
-    const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
-    next = sameness(next);
-    if (attempt(next, ['mu'])) {
-      // Each value passed on its own, but together they are refused (mostly by the step
-      // budget): the link's values are added to its choices one at a time, each kept if the
-      // whole still runs, so one costly value does not throw the rest away.
+    const link = linkState(location.hash, defaults, check);
+    if (attempt(link.next, ['mu'])) {
       const runs = (s) => {
         try {
           run(s);
@@ -422,28 +407,9 @@ async function main() {
           return refusalOf(e, s);
         }
       };
-      let kept = { ...defaults };
-      for (const k of FLAG_KEYS) kept[k] = next[k];
-      if (runs(kept)) kept = { ...defaults };
-      for (const c of CONTROLS) {
-        if (!(c.name in values) || next[c.name] === kept[c.name]) continue;
-        const cand = sameness({ ...kept, [c.name]: next[c.name] });
-        const err = runs(cand);
-        if (err) bad.push({ name: c.name, raw: String(values[c.name]), reason: err });
-        else kept = cand;
-      }
-      attempt(kept, ['mu']);
+      attempt(linkStateByParts(link, defaults, runs), ['mu']);
     }
-    const notice = $('url-notice');
-    notice.hidden = true;
-    if (bad.length) {
-      notice.hidden = false;
-      notice.replaceChildren(
-        el('strong', { text: 'Some values in the link could not be used; the defaults stand in for them: ' }),
-        el('ul', {}, ...bad.map((b) => el('li', { text: `${labelOf(b.name)} = “${b.raw}”: ${b.reason}` }))),
-        el('button', { type: 'button', id: 'url-notice-close', text: 'Dismiss', onclick: () => (notice.hidden = true) }),
-      );
-    }
+    showLinkNotice($('url-notice'), link.bad, labelOf);
   }
 
   // Canvases: fit to their boxes now and whenever the layout changes.

@@ -128,6 +128,17 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   container.hidden = items.length === 0;
 }
 
+/** Lists the values of a link that could not be used (`bad`: name, raw, reason), or hides. */
+export function showLinkNotice(notice, bad, labelOf) {
+  notice.hidden = bad.length === 0;
+  if (!bad.length) return;
+  notice.replaceChildren(
+    el('strong', { text: 'Some values in the link could not be used; the defaults stand in for them: ' }),
+    el('ul', {}, ...bad.map((b) => el('li', { text: `${labelOf(b.name)} = “${b.raw}”: ${b.reason}` }))),
+    el('button', { type: 'button', id: 'url-notice-close', text: 'Dismiss', onclick: () => (notice.hidden = true) }),
+  );
+}
+
 /**
  * The curves' progress bar and text, and their state ('running', 'done', 'error') as the
  * `data-sweep-state` of their boxes. Progress within a running sweep is shown at most every

@@ -72,6 +72,7 @@ export function encodeHash(s) {
  */
 export function decodeHash(hash) {
   const values = {};
+  const texts = {}; // each value's text in the link, for messages
   const bad = [];
   const q = new URLSearchParams(hash.replace(/^#/, ''));
   const choice = (key, field, allowed) => {
@@ -92,6 +93,7 @@ export function decodeHash(hash) {
     const x = parseNumber(raw);
     if (x === null) bad.push({ name: c.name, raw, reason: 'not a number' });
     else values[c.name] = x;
+    texts[c.name] = raw;
   }
   choice('model', 'model', ['penalty', 'clutch', 'both']);
   choice('rule', 'rule', ['located', 'stepstart']);
@@ -112,7 +114,52 @@ export function decodeHash(hash) {
   for (const key of q.keys()) {
     if (!known.has(key)) bad.push({ name: key, raw: q.get(key), reason: 'unknown field, ignored' });
   }
-  return { values, bad };
+  return { values, texts, bad };
+}
+
+/** The page's flags that a link may hold, besides the controls' values. */
+const FLAG_KEYS = ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
+
+/** Two frictions that differ cannot be "the same friction". */
+const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
+
+/**
+ * The state a link asks for: `defaults` with the link's flags and each of its values that
+ * `check(name, candidate)` (null or a reason) accepts on its own. Returns { next, values,
+ * texts, bad }, `bad` listing what was refused and why.
+ */
+export function linkState(hash, defaults, check) {
+  const { values, texts, bad } = decodeHash(hash);
+  let next = { ...defaults };
+  for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
+  for (const c of CONTROLS) {
+    if (!(c.name in values)) continue;
+    const cand = { ...next, [c.name]: values[c.name] };
+    const err = check(c.name, cand);
+    if (err) bad.push({ name: c.name, raw: texts[c.name], reason: err });
+    else next = cand;
+  }
+  return { next: sameness(next), values, texts, bad };
+}
+
+/**
+ * For a link whose values pass one by one but are refused together (mostly by the step
+ * budget): its values added to `defaults` one at a time, each kept if `runs(state)` (null or a
+ * reason) accepts the whole, so that one costly value does not throw the rest away. The
+ * refused ones are added to `bad`; returns the state kept.
+ */
+export function linkStateByParts({ next, values, texts, bad }, defaults, runs) {
+  let kept = { ...defaults };
+  for (const k of FLAG_KEYS) kept[k] = next[k];
+  if (runs(kept)) kept = { ...defaults };
+  for (const c of CONTROLS) {
+    if (!(c.name in values) || next[c.name] === kept[c.name]) continue;
+    const cand = sameness({ ...kept, [c.name]: next[c.name] });
+    const err = runs(cand);
+    if (err) bad.push({ name: c.name, raw: texts[c.name], reason: err });
+    else kept = cand;
+  }
+  return kept;
 }
 
 /** A number typed by a person, or null: blank text is not zero, and "1e-3" is allowed. */

@@ -52,7 +52,7 @@ test('a link with one value over the step budget keeps the rest of its values', 
   const notice = page.locator('#url-notice');
   await expect(notice).toBeVisible();
   await expect(notice).toContainText('λ');
-  await expect(notice).toContainText('1000000000');
+  await expect(notice).toContainText('“1e9”');
   await expect(notice).not.toContainText('the link as a whole');
   await expect(page.locator('#param-h1')).toHaveValue('0.3');
   await expect(page.locator('#param-mu')).toHaveValue('3');
