@@ -106,7 +106,8 @@ export class Curves {
 
   /**
    * Asks for the curves of `request` = { params, settings: [primary, overlay?], min, max,
-   * points, log, coarse }; they replace those of any older request. A `patient` request (a
+   * points, log, coarse, label }; they replace those of any older request, and carry its
+   * `label` (what they are of). A `patient` request (a
    * drag's input) waits for a running coarse stage to finish (see the class comment).
    */
   start(request, { patient = false } = {}) {
@@ -154,7 +155,7 @@ export class Curves {
         const results = await Promise.all(this.jobs.map((j) => j.promise));
         if (!current()) return;
         this.coarseRunning = false;
-        this.latest = { omegas, primary: results[0], overlay: results[1] ?? null, stage, log: request.log };
+        this.latest = { omegas, primary: results[0], overlay: results[1] ?? null, stage, log: request.log, label: request.label };
         this.hooks.onResult(this.latest);
         const next = this.waiting;
         if (next) {

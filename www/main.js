@@ -108,17 +108,10 @@ async function main() {
     sim.set_overlay(s.model === 'both');
   }
 
-  // Whether the simulator's results are the last run's, not those of the state in effect: a
-  // run refused before any result was replaced (most are, by the step budget's estimate) is
-  // undone by pushing the old inputs back, without computing the old state again.
-  let resultsReplaced = false;
-
   /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
   function run(s) {
-    resultsReplaced = false;
     pushInputs(s);
     const chars = sim.characteristics();
-    resultsReplaced = true;
     const periods = historyPeriods(s, chars);
     const period = (2 * Math.PI) / s.omega;
     const width = $('chart-u1').width || 1000;
@@ -164,9 +157,10 @@ async function main() {
     try {
       r = run(next);
     } catch (e) {
+      // The simulator drops its results with its inputs, so the state in effect is run
+      // again: its history and orbit are what the charts and the exports read.
       try {
-        if (resultsReplaced) result = run(state);
-        else pushInputs(state);
+        result = run(state);
       } catch {
         // The state in effect was accepted before; should it fail now, the old charts stay.
       }
@@ -207,7 +201,10 @@ async function main() {
   // Escape. Else the prefix typed so far would stay in effect ("1e9", over the step budget,
   // would leave λ = 1; "-0.1" for h₁ would leave h₁ = 0).
   let typedFrom = null; // { name, state }
-  document.addEventListener('change', () => (typedFrom = null)); // the field was left or Entered
+  // The typing ends when the field is left or Entered (no change event fires when its text is
+  // back to what it was), and whenever the state changes by other means.
+  document.addEventListener('change', () => (typedFrom = null));
+  document.addEventListener('focusout', () => (typedFrom = null));
 
   /** The fields an edit of `name` changes: h₂ follows h₁ (and back) under "same friction". */
   const fieldsOf = (name) => (state.sameH && (name === 'h1' || name === 'h2') ? [name, name === 'h1' ? 'h2' : 'h1'] : [name]);
@@ -224,7 +221,8 @@ async function main() {
   /** Back to the state before this field's typing, if the typing changed it. */
   function untype(name) {
     if (typedFrom?.name !== name) return;
-    const back = { ...state, periodsAuto: typedFrom.state.periodsAuto };
+    const back = { ...state };
+    if (name === 'periods') back.periodsAuto = typedFrom.state.periodsAuto;
     for (const n of fieldsOf(name)) back[n] = typedFrom.state[n];
     if (fieldsOf(name).some((n) => back[n] !== state[n]) || back.periodsAuto !== state.periodsAuto) attempt(back, fieldsOf(name));
     for (const n of fieldsOf(name)) panel.show(n, state[n], { keepField: n === name });
@@ -256,6 +254,7 @@ async function main() {
 
   /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
   function applyState(next, changed) {
+    typedFrom = null;
     const err = attempt(next, changed);
     refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
     dirty.warnings = true;
@@ -384,6 +383,8 @@ async function main() {
       points: state['omega-points'],
       log: state.log,
       coarse: COARSE_POINTS,
+      // What the curves are of, for their CSV: the state may have moved on when it is saved.
+      label: { hash: encodeHash(state), names: modelNames(state) },
     }, { patient: sliding });
   }
 
@@ -396,7 +397,8 @@ async function main() {
 
   // Restore the state from the URL hash: each field checked on its own, bad ones reported.
   function restoreFromHash() {
-    if (!location.hash || location.hash === '#') return;
+    typedFrom = null;
+    refusal = null;
     const link = linkState(location.hash, defaults, check);
     if (attempt(link.next, ['mu'])) {
       const runs = (s) => {
@@ -410,6 +412,7 @@ async function main() {
       attempt(linkStateByParts(link, defaults, runs), ['mu']);
     }
     showLinkNotice($('url-notice'), link.bad, labelOf);
+    dirty.warnings = true;
   }
 
   // Canvases: fit to their boxes now and whenever the layout changes.
@@ -534,7 +537,7 @@ async function main() {
 
   window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };
 
-  restoreFromHash();
+  if (location.hash.length > 1) restoreFromHash();
   // A link pasted into the address bar of this open page, or Back to an earlier hash, is
   // followed too (the page's own rewrites use replaceState, which fires no hashchange).
   window.addEventListener('hashchange', () => {

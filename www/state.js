@@ -117,6 +117,9 @@ export function decodeHash(hash) {
   return { values, texts, bad };
 }
 
+/** How long a refused link's values may take to be tried one at a time (ms). */
+const PARTS_TIME = 1500;
+
 /** The page's flags that a link may hold, besides the controls' values. */
 const FLAG_KEYS = ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
 
@@ -149,6 +152,7 @@ export function linkState(hash, defaults, check) {
  * refused ones are added to `bad`; returns the state kept.
  */
 export function linkStateByParts({ next, values, texts, bad }, defaults, runs) {
+  const start = performance.now();
   let kept = { ...defaults };
   for (const k of FLAG_KEYS) kept[k] = next[k];
   if (runs(kept)) kept = { ...defaults };
@@ -158,8 +162,18 @@ export function linkStateByParts({ next, values, texts, bad }, defaults, runs) {
     const err = runs(cand);
     if (err) bad.push({ name: c.name, raw: texts[c.name], reason: err });
     else kept = cand;
+    if (performance.now() - start > PARTS_TIME) {
+      // A link of many costly values would hold the page for seconds: the rest is reported.
+      for (const rest of CONTROLS.slice(CONTROLS.indexOf(c) + 1)) {
+        if (rest.name in values && next[rest.name] !== kept[rest.name]) {
+          bad.push({ name: rest.name, raw: texts[rest.name], reason: 'not tried: the link\'s other values took too long to check' });
+        }
+      }
+      break;
+    }
   }
-  return kept;
+  // h₁ and h₂ are added one after the other, so "same friction" is decided at the end.
+  return { ...kept, sameH: next.sameH && kept.h1 === kept.h2 };
 }
 
 /** A number typed by a person, or null: blank text is not zero, and "1e-3" is allowed. */

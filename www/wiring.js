@@ -66,7 +66,9 @@ export function wireExports({ sim, getState, getCurves, getSummary }) {
     const curves = getCurves();
     if (!curves) return; // the button is disabled then
     const grid = `${curves.omegas.length} points of omega, ${curves.stage} grid${curves.stage === 'coarse' ? ' (the refined curves were still being computed)' : ''}`;
-    const text = sweepCsv(curves, modelNames(getState()), { header: ['vibromotor characteristics against omega', stamp(), grid] });
+    // The curves' own state and model names: a newer sweep may still be running.
+    const { hash, names } = curves.label;
+    const text = sweepCsv(curves, names, { header: ['vibromotor characteristics against omega', `state ${hash}`, grid] });
     download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
   });
 }

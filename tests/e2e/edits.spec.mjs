@@ -1,6 +1,7 @@
 // The edit flow where it can go wrong: text typed keystroke by keystroke and then refused, a
 // link with one costly value, a link pasted into the open page, curves that cannot be computed,
 // and a run that the step budget stops.
+import { readFileSync } from 'node:fs';
 import { test, expect, open, readouts, native, expectAgreement, sweepDone, PAPER } from './helpers.mjs';
 
 /** Types into a field key by key, as a person does: every prefix is an input of its own. */
@@ -14,6 +15,8 @@ async function typeKeys(page, name, text) {
 test('a typed value that is refused falls back to the value before the typing, not to its prefix', async ({ page }) => {
   await open(page);
   const good = await readouts(page);
+  const samples = () => page.evaluate(() => window.vibromotor.sim.history_series().length);
+  const before = await samples();
   // "1" is a valid λ, "1e9" is over the step budget: λ = 1 must not stay in effect.
   await typeKeys(page, 'lambda', '1e9');
   const msg = page.locator('#msg-lambda');
@@ -22,6 +25,8 @@ test('a typed value that is refused falls back to the value before the typing, n
   await expect(page.locator('#param-lambda')).toHaveValue('1e9'); // the text stays, to be corrected
   expect(await page.evaluate(() => window.vibromotor.state.lambda)).toBe(100);
   expect(await readouts(page)).toEqual(good);
+  // The simulator holds the old state's history again (the charts and the CSV read it).
+  expect(await samples()).toBe(before);
   // "-0" is a valid h₁ (and h₂, the same friction), "-0.1" is not.
   await typeKeys(page, 'h1', '-0.1');
   await expect(page.locator('#msg-h1')).toContainText('Still using 0.1.');
@@ -34,6 +39,14 @@ test('a typed value that is refused falls back to the value before the typing, n
   await expect(page.locator('#param-mu')).toHaveValue(String(PAPER.mu));
   expect(await page.evaluate(() => window.vibromotor.state.mu)).toBe(PAPER.mu);
   expectAgreement(await readouts(page), native(0.1));
+  // A typing session ends when the state changes by other means: Escape after a preset goes
+  // back to the preset's value, not to the one before an earlier, unfinished typing.
+  await page.locator('#param-omega').fill('0.1');
+  await page.locator('#preset-fig2').click();
+  await typeKeys(page, 'omega', '5');
+  await page.locator('#param-omega').press('Escape');
+  await expect(page.locator('#param-omega')).toHaveValue('3');
+  await expect(page.locator('#fatal')).toBeHidden();
 });
 
 test('typing N turns "automatic N" off, and ticking it again turns it on', async ({ page }) => {
@@ -58,6 +71,27 @@ test('a link with one value over the step budget keeps the rest of its values', 
   await expect(page.locator('#param-mu')).toHaveValue('3');
   await expect(page.locator('#param-lambda')).toHaveValue('100');
   expectAgreement(await readouts(page), native(0.1, { h1: 0.3, h2: 0.1, mu: 3 }));
+});
+
+test('a refused link tried value by value keeps "same friction" when both frictions agree', async ({ page }) => {
+  await open(page, '#h1=0.3&h2=0.3&same-h=1&lambda=1e9');
+  await expect(page.locator('#url-notice')).toContainText('λ');
+  await expect(page.locator('#param-h1')).toHaveValue('0.3');
+  await expect(page.locator('#param-h2')).toHaveValue('0.3');
+  await expect(page.locator('#param-same-h')).toBeChecked();
+});
+
+test('the curves CSV names the state the curves are of, while newer ones are computed', async ({ page }) => {
+  await open(page, '#omega-min=0.01&mu=0.5');
+  await sweepDone(page);
+  // λ = 3000 here makes the next sweep take seconds: the curves shown are still λ = 100's.
+  await page.evaluate(() => window.vibromotor.applyState({ ...window.vibromotor.state, lambda: 3000 }, ['lambda']));
+  await expect(page.locator('#sweep-text')).toContainText('computing the coarse curves');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sweep-csv').click()]);
+  const text = readFileSync(await download.path(), 'utf8');
+  expect(text).toContain('lambda=100&');
+  expect(text).not.toContain('lambda=3000');
+  expect(text).toContain('120 points of omega, refined grid');
 });
 
 test('a link pasted into the open page, and Back, are followed', async ({ page }) => {
