@@ -84,14 +84,25 @@ test('a refused link tried value by value keeps "same friction" when both fricti
 test('the curves CSV names the state the curves are of, while newer ones are computed', async ({ page }) => {
   await open(page, '#omega-min=0.01&mu=0.5');
   await sweepDone(page);
-  // λ = 3000 here makes the next sweep take seconds: the curves shown are still λ = 100's.
+  // λ = 3000 here makes the next sweep take a second or more: the curves shown are still
+  // λ = 100's for a while (on a busy machine the new coarse ones may be in by the click).
   await page.evaluate(() => window.vibromotor.applyState({ ...window.vibromotor.state, lambda: 3000 }, ['lambda']));
   await expect(page.locator('#sweep-text')).toContainText('computing the coarse curves');
   const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-sweep-csv').click()]);
   const text = readFileSync(await download.path(), 'utf8');
-  expect(text).toContain('lambda=100&');
-  expect(text).not.toContain('lambda=3000');
-  expect(text).toContain('120 points of omega, refined grid');
+  // Whichever curves were saved, the header says what they are of: a row checked natively at
+  // the header's λ.
+  const lambda = Number(/[#&]lambda=([^&]+)/.exec(text)[1]);
+  const rows = text.trimEnd().split('\n').filter((l) => !l.startsWith('#'));
+  const header = rows[0].split(',');
+  // Near the resonance (ω ≈ 1), where η depends on λ.
+  const row = rows
+    .slice(1)
+    .map((r) => r.split(','))
+    .reduce((a, b) => (Math.abs(Math.log(Number(b[header.indexOf('omega')]))) < Math.abs(Math.log(Number(a[header.indexOf('omega')]))) ? b : a));
+  const omega = Number(row[header.indexOf('omega')]);
+  const c = native(omega, { mu: 0.5, lambda });
+  expect(Math.abs(Number(row[header.indexOf('eta')]) - c.eta) / Math.abs(c.eta), `η at ω = ${omega}, λ = ${lambda}`).toBeLessThan(1e-6);
 });
 
 test('a link pasted into the open page, and Back, are followed', async ({ page }) => {
