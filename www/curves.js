@@ -107,21 +107,26 @@ export class Curves {
   /**
    * Asks for the curves of `request` = { params, settings: [primary, overlay?], min, max,
    * points, log, coarse, label }; they replace those of any older request, and carry its
-   * `label` (what they are of). A `patient` request (a
-   * drag's input) waits for a running coarse stage to finish (see the class comment).
+   * `label` (what they are of). A `patient` request (a drag's input) waits for a running
+   * coarse stage to finish (see the class comment).
    */
   start(request, { patient = false } = {}) {
     if (patient && this.coarseRunning) {
-      this.waiting = request; // run() starts it as soon as the coarse stage is in
+      this.waiting = request; // run() settles it as soon as the coarse stage is in
       return;
     }
     this.cancel();
     this.run(request, this.generation);
   }
 
-  /** The drag is over: a request waiting for a coarse stage starts now. */
+  /**
+   * A request waiting for a coarse stage starts now (the drag is over, or the stage ended);
+   * returns whether there was one.
+   */
   settle() {
-    if (this.waiting) this.start(this.waiting);
+    if (!this.waiting) return false;
+    this.start(this.waiting);
+    return true;
   }
 
   async run(request, generation) {
@@ -157,22 +162,16 @@ export class Curves {
         this.coarseRunning = false;
         this.latest = { omegas, primary: results[0], overlay: results[1] ?? null, stage, log: request.log, label: request.label };
         this.hooks.onResult(this.latest);
-        const next = this.waiting;
-        if (next) {
-          this.start(next); // the refined stage of an outdated request is not worth its time
-          return;
-        }
+        // The refined stage of an outdated request is not worth its time.
+        if (this.settle()) return;
       }
       const ms = this.latest?.primary?.ms;
       this.hooks.onState('done', `${this.latest.omegas.length} points${ms ? ` in ${Math.round(ms)} ms` : ''}`, 1);
     } catch (err) {
       if (err?.name === 'AbortError' || !current()) return;
-      const next = this.waiting;
+      // The failure was an outdated request's; the newest may well run.
+      if (this.settle()) return;
       this.cancel();
-      if (next) {
-        this.start(next); // the failure was an outdated request's; the newest may well run
-        return;
-      }
       this.hooks.onState('error', 'the curves could not be computed', 0);
       this.hooks.onError(err?.message ?? String(err));
     }
