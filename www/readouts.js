@@ -1,22 +1,25 @@
 /**
  * The read-outs of the characteristics at the current ω, the warnings in plain words with
- * one-click fixes, and the curves' progress. Each read-out's `data-value` holds the full-precision number (String(x))
- * for scripts and tests; its text is rounded for people.
+ * one-click fixes, and the curves' progress. Each read-out's `data-value` holds the
+ * full-precision number (String(x)) for scripts and tests; its text is rounded for people.
  */
 import { el } from './controls.js';
 import { MAIN_THREAD_STEPS } from './defs.js';
+
+/** A number's text with typographic minus signs (the exponent's too: "−1.2e−10"). */
+const minus = (text) => text.replaceAll('-', '−');
 
 /** Four significant digits, exponent form for very small or large magnitudes. */
 export function fmt(x) {
   if (typeof x !== 'number') return String(x);
   if (!Number.isFinite(x)) return Number.isNaN(x) ? 'undefined (NaN)' : x > 0 ? '∞' : '−∞';
   const a = Math.abs(x);
-  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return x.toExponential(3).replaceAll('-', '−');
-  return x.toPrecision(4).replaceAll('-', '−');
+  if (a !== 0 && (a < 1e-3 || a >= 1e5)) return minus(x.toExponential(3));
+  return minus(x.toPrecision(4));
 }
 
 /** A number to four significant digits without trailing zeros, as a control shows it. */
-const short = (x) => String(Number(x.toPrecision(4))).replaceAll('-', '−');
+const short = (x) => minus(String(Number(x.toPrecision(4))));
 
 /** Legend names of the primary and the overlaid model, as the charts use them. */
 export function modelNames(state) {
@@ -39,7 +42,7 @@ export function showReadouts(result, state) {
   put('out-a-v', c.a_v);
   put('out-eta', c.eta);
   put('out-periods', c.periods, `${c.periods}${c.converged ? '' : ' (not steady)'}`);
-  put('out-energy-residual', c.energy_residual, c.energy_residual.toExponential(1).replaceAll('-', '−'));
+  put('out-energy-residual', c.energy_residual, minus(c.energy_residual.toExponential(1)));
   put('out-dt', c.dt);
   put('out-chatter-bound', c.chatter_bound);
   const o = result.overlayChars;

@@ -1,7 +1,7 @@
 /**
  * Wiring of the page's smaller parts: canvas sizing, the animation buttons and keys, the
- * exports, the share link and the URL hash. Each takes what it needs as arguments, so main.js stays about
- * the flow of an edit.
+ * exports, the share link and the URL hash. Each takes what it needs as arguments, so
+ * main.js stays about the flow of an edit.
  */
 import { download, historyCsv, sweepCsv } from './export.js';
 import { encodeHash } from './state.js';
