@@ -11,6 +11,9 @@ use super::{
     TOLERANCE,
 };
 
+/// The size of the marker's note (CSS pixels); the curves keep headroom for its lines.
+const NOTE_FONT: f64 = 15.0;
+
 /// Which characteristic a curve shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -113,12 +116,14 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
         ys.extend(o);
     }
     let (y0, mut y1) = padded_range(ys);
+    // The chart's frame in CSS pixels: the headroom below and the builder share them.
+    let (margin, title, x_labels) = (8.0, 17.0, 40.0);
     // Headroom for the marker's note in the top-left corner, so that no curve runs beneath
     // it (a resonance peak would otherwise hide behind the values it explains).
     if curve.marker.is_some() {
         let lines = if curve.overlay.is_some() { 2.0 } else { 1.0 };
-        let note = f64::from(theme.px(4.0 + 18.0 * lines));
-        let frame = f64::from(theme.px(17.0 + 8.0 + 40.0 + 2.0 * 8.0));
+        let note = f64::from(theme.px(4.0 + 1.2 * NOTE_FONT * lines));
+        let frame = f64::from(theme.px(title + margin + x_labels + 2.0 * margin));
         let plot = f64::from(root.dim_in_pixel().1) - frame;
         if plot > 2.0 * note {
             y1 += (y1 - y0) * note / (plot - note);
@@ -128,13 +133,13 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
     let caption = fitting(
         &root,
         &shortened(curve.kind.title()),
-        &theme.font(17.0),
-        theme.px(8.0),
+        &theme.font(title),
+        theme.px(margin),
     );
     builder
-        .margin(theme.px(8.0))
-        .caption(caption, theme.font(17.0))
-        .x_label_area_size(theme.px(40.0))
+        .margin(theme.px(margin))
+        .caption(caption, theme.font(title))
+        .x_label_area_size(theme.px(x_labels))
         .y_label_area_size(theme.px(70.0));
     let axis = if curve.log_x {
         Axis::log(lo..hi)
@@ -215,7 +220,7 @@ fn draw_on(
             lines.push(format!("{short}: {}", value(o)));
         }
         let at = (theme.px(4.0) as i32, theme.px(2.0) as i32);
-        let font = theme.font(15.0).color(&MARKER);
+        let font = theme.font(NOTE_FONT).color(&MARKER);
         let area = cc.plotting_area().strip_coord_spec();
         draw_note(&area, at, &font, &lines, theme.px(2.0) as i32)?;
     }
