@@ -2,7 +2,7 @@
 // link with one costly value, a link pasted into the open page, curves that cannot be computed,
 // and a run that the step budget stops.
 import { readFileSync } from 'node:fs';
-import { test, expect, open, readouts, native, expectAgreement, sweepDone, PAPER } from './helpers.mjs';
+import { test, expect, open, readouts, native, expectAgreement, expectCurvePoint, sweepDone, PAPER } from './helpers.mjs';
 
 /** Types into a field key by key, as a person does: every prefix is an input of its own. */
 async function typeKeys(page, name, text) {
@@ -100,9 +100,7 @@ test('the curves CSV names the state the curves are of, while newer ones are com
     .slice(1)
     .map((r) => r.split(','))
     .reduce((a, b) => (Math.abs(Math.log(Number(b[header.indexOf('omega')]))) < Math.abs(Math.log(Number(a[header.indexOf('omega')]))) ? b : a));
-  const omega = Number(row[header.indexOf('omega')]);
-  const c = native(omega, { mu: 0.5, lambda });
-  expect(Math.abs(Number(row[header.indexOf('eta')]) - c.eta) / Math.abs(c.eta), `η at ω = ${omega}, λ = ${lambda}`).toBeLessThan(1e-6);
+  expectCurvePoint(Number(row[header.indexOf('omega')]), Number(row[header.indexOf('eta')]), { mu: 0.5, lambda });
 });
 
 test('a link pasted into the open page, and Back, are followed', async ({ page }) => {

@@ -81,6 +81,16 @@ export function native(omega, params = {}) {
   return Array.isArray(out) ? out[0] : out;
 }
 
+/**
+ * Asserts a point of the curves, η at ω, equals the native engine's with `params`. A sweep may
+ * start Newton from its neighbour, so agreement is to the steady-state tolerance (1e-6
+ * relative) rather than to rounding.
+ */
+export function expectCurvePoint(omega, eta, params = {}, what = '') {
+  const c = native(omega, params);
+  expect(Math.abs(eta - c.eta) / Math.abs(c.eta), `${what}η at ω = ${omega} ${JSON.stringify(params)}`).toBeLessThan(1e-6);
+}
+
 /** |a − b| ≤ rel·max(|a|, |b|) + abs. */
 export function close(a, b, rel, abs = 0) {
   return Math.abs(a - b) <= rel * Math.max(Math.abs(a), Math.abs(b)) + abs;

@@ -1,7 +1,7 @@
 // The release page loads in a real browser: the wasm (after wasm-opt) instantiates, every chart
 // is drawn, the read-outs are filled and agree with the native engine, and nothing is logged
 // as an error. Screenshots of the main views go to test-results/screenshots/.
-import { test, expect, open, readouts, native, expectAgreement, canvasInfo, sweepDone, typeInto, SHOTS, READOUTS, ROOT } from './helpers.mjs';
+import { test, expect, open, readouts, native, expectAgreement, expectCurvePoint, canvasInfo, sweepDone, typeInto, SHOTS, READOUTS, ROOT } from './helpers.mjs';
 
 const CANVASES = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w', 'chart-phase', 'chart-eta', 'chart-mean-v2', 'chart-a-n', 'chart-a-v', 'schematic'];
 
@@ -47,11 +47,9 @@ test('the curves come from the worker pool and end in the "done" state', async (
   expect(curves).not.toBeNull();
   const points = Number(await page.locator('#param-omega-points').inputValue());
   expect(curves.n).toBe(points);
-  // One curve point checked against the native engine (the sweep may start Newton from its
-  // neighbour, so agreement is to the steady-state tolerance rather than to rounding).
+  // One curve point checked against the native engine.
   const k = Math.floor(curves.n / 3);
-  const c = native(curves.omegas[k]);
-  expect(Math.abs(curves.eta[k] - c.eta) / Math.abs(c.eta), `η at ω = ${curves.omegas[k]}`).toBeLessThan(1e-6);
+  expectCurvePoint(curves.omegas[k], curves.eta[k]);
 });
 
 // λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) take several frames, as any
@@ -92,7 +90,7 @@ for (const [name, hash] of DRAGS) {
     expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
     expect(drawn.results, `new curves arrive during the drag: ${JSON.stringify(drawn)}`).toBeGreaterThan(0);
     // The drag's last value is the one computed in full: a point of the refined curves against
-    // the native engine at the final μ (to the steady-state tolerance, as above).
+    // the native engine at the final μ.
     await sweepDone(page);
     const end = await page.evaluate(() => {
       const { curves, state } = window.vibromotor;
@@ -100,8 +98,7 @@ for (const [name, hash] of DRAGS) {
       return { stage: curves.stage, mu: state.mu, omega: curves.omegas[k], eta: curves.primary.eta[k] };
     });
     expect(end.stage).toBe('refined');
-    const c = native(end.omega, { mu: end.mu, ...(hash ? { lambda: 1000 } : {}) });
-    expect(Math.abs(end.eta - c.eta) / Math.abs(c.eta), `η at ω = ${end.omega}, μ = ${end.mu}`).toBeLessThan(1e-6);
+    expectCurvePoint(end.omega, end.eta, { mu: end.mu, ...(hash ? { lambda: 1000 } : {}) });
   });
 }
 
@@ -118,13 +115,12 @@ test('a typed value does not wait for a slow sweep: a mistaken λ is corrected a
   await typeInto(page, 'lambda', 100);
   await sweepDone(page);
   // The curves that arrive after the correction are all λ = 100's: the slow coarse sweep was
-  // dropped, not waited for. One point of each checked natively (as above).
+  // dropped, not waited for. One point of each checked natively.
   const seen = await page.evaluate(() => window.seen);
   expect(seen.map((r) => r.stage)).toEqual(['coarse', 'refined']);
   for (const r of seen) {
     const k = Math.floor(r.omegas.length / 3);
-    const c = native(r.omegas[k], { mu: 0.5, lambda: 100 });
-    expect(Math.abs(r.eta[k] - c.eta) / Math.abs(c.eta), `${r.stage} η at ω = ${r.omegas[k]}`).toBeLessThan(1e-6);
+    expectCurvePoint(r.omegas[k], r.eta[k], { mu: 0.5, lambda: 100 }, `${r.stage} `);
   }
 });
 
