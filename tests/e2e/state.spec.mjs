@@ -76,6 +76,10 @@ test('a burst of slider inputs rewrites the URL sparingly and ends on the last v
 
 test('a reload right after a drag ends, or right after typing, restores the last value', async ({ page }) => {
   await open(page);
+  // The workers have loaded their module and wasm once a sweep is done: a reload while they
+  // still fetch them aborts those requests, which the fixture reports as errors. So each page
+  // is let finish loading before the drag (or the typing) and the reload that follows it.
+  await sweepDone(page);
   const dragged = await page.evaluate(async () => {
     const el = document.querySelector('#slider-mu');
     for (let i = 1; i <= 4; i++) {
@@ -89,8 +93,6 @@ test('a reload right after a drag ends, or right after typing, restores the last
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   await expect(page.locator('#param-mu')).toHaveValue(dragged);
-  // The workers have loaded their module and wasm once a sweep is done: a reload while they
-  // still fetch them aborts those requests, which the fixture reports as errors.
   await sweepDone(page);
 
   await page.locator('#param-h1').fill('0.3'); // input events only, no change (no blur)
@@ -98,6 +100,7 @@ test('a reload right after a drag ends, or right after typing, restores the last
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   await expect(page.locator('#param-h1')).toHaveValue('0.3');
+  await sweepDone(page); // nor is this page closed while its workers still load
 });
 
 test('the URL hash holds the state: a reload of the link restores it exactly', async ({ page, context }) => {
