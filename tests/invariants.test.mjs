@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
 import { join, relative, resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { dependencyGraph, findCycle } from './rust-modules.mjs';
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const read = (p) => readFileSync(join(ROOT, p), 'utf8');
@@ -112,4 +113,54 @@ test('native-only integration tests are gated off wasm32 (wasm-pack test compile
     const gated = /^\s*#!\[cfg\(not\(target_arch = "wasm32"\)\)\]/m.test(src);
     assert.ok(!uses.length || gated, `${p} uses ${uses.join(', ')} (native-only) without #![cfg(not(target_arch = "wasm32"))]`);
   }
+});
+
+/** The crate's library sources (the CLI under src/bin is a crate of its own), relative to src/. */
+function crateSources() {
+  const out = {};
+  for (const p of rustFiles('crate/src')) {
+    const rel = relative('crate/src', p);
+    if (!rel.startsWith('bin/')) out[rel] = read(p);
+  }
+  return out;
+}
+
+test('no two source files of the engine depend on each other, directly or round a cycle', () => {
+  const graph = dependencyGraph(crateSources());
+  assert.ok(graph.size >= 20, `found only ${graph.size} source files`);
+  const edges = [...graph.values()].reduce((n, s) => n + s.size, 0);
+  assert.ok(edges >= 40, `found only ${edges} dependencies: the reader is broken`);
+  const cycle = findCycle(graph);
+  assert.equal(cycle, null, `import cycle: ${cycle?.join(' → ')}`);
+  // The layers: the model depends on nothing else of the crate, the integrators not on the
+  // analysis, and no physics file on the bindings or the charts.
+  for (const [file, deps] of graph) {
+    for (const dep of deps) {
+      if (file.startsWith('model/')) assert.ok(dep.startsWith('model/') || dep === 'math.rs', `${file} → ${dep}`);
+      if (file.startsWith('integrators/')) assert.ok(!dep.startsWith('analysis/'), `${file} → ${dep}`);
+      if (!WEB.some((w) => `crate/src/${file}`.startsWith(w))) assert.ok(!WEB.some((w) => `crate/src/${dep}`.startsWith(w)), `${file} → ${dep}`);
+    }
+  }
+});
+
+test('the cycle check finds a cycle, follows re-exports and ignores mod declarations', () => {
+  const cyclic = dependencyGraph({
+    'lib.rs': 'mod a;\nmod b;\npub use b::Thing;',
+    'a.rs': 'use crate::Thing; // through the re-export, to b.rs\npub struct Other;',
+    'b.rs': 'pub struct Thing;\nfn f() -> crate::a::Other { todo!() }',
+  });
+  assert.deepEqual([...cyclic.get('a.rs')], ['b.rs']);
+  assert.deepEqual([...cyclic.get('lib.rs')], ['b.rs']);
+  assert.deepEqual(new Set(findCycle(cyclic)), new Set(['a.rs', 'b.rs']));
+  const tree = dependencyGraph({
+    'lib.rs': 'mod m;',
+    'm/mod.rs': 'mod x;\nmod y;\npub(crate) use y::Y;',
+    'm/x.rs': 'use super::y::{self, Y as Why};\nconst S: &str = "crate::m::mod"; // crate::lib',
+    'm/y.rs': 'pub struct Y;\n#[cfg(test)]\nmod tests;',
+    'm/y/tests.rs': 'use super::*;',
+  });
+  assert.equal(findCycle(tree), null);
+  assert.deepEqual([...tree.get('m/x.rs')], ['m/y.rs']);
+  assert.deepEqual([...tree.get('m/y/tests.rs')], ['m/y.rs']);
+  assert.deepEqual([...tree.get('m/y.rs')], []);
 });

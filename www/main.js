@@ -130,7 +130,7 @@ async function main() {
     if (e?.name !== 'StepBudget') return messageOf(e);
     const steps = (x) => Math.round(x).toLocaleString('en');
     const advice = s.dtAuto
-      ? 'the automatic time step stays under the chatter bound 2μ/(λ(1+μ)), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'
+      ? 'the automatic time step stays under the chatter bound 2/(λ(1 + 1/μ) + h₁ + h₂/μ), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'
       : 'a larger time step needs fewer';
     const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
     return `this needs about ${steps(e.needed)} integration steps, over the page's budget of ${steps(e.budget)}: ${advice}${periods}`;

@@ -78,7 +78,7 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   const button = (id, text, action) => el('button', { type: 'button', id, class: 'fix', text, onclick: action });
   if (c.dt_exceeds_chatter_bound) {
     items.push([
-      `The time step dt = ${fmt(c.dt)} is larger than the chatter bound 2μ/(λ(1+μ)) = ${fmt(c.chatter_bound)}. ` +
+      `The time step dt = ${fmt(c.dt)} is larger than the chatter bound 2/(λ(1 + 1/μ) + h₁ + h₂/μ) = ${fmt(c.chatter_bound)}. ` +
         'With such a step the coupling switches on and off every step instead of holding the masses together, so the results are not trustworthy.',
       button('fix-dt-auto', 'Use the automatic time step', fixes.dtAuto),
     ]);

@@ -23,7 +23,7 @@ let scheduled = false;
 /** Whether the engine is loaded; chunks wait in the queue until it is. */
 let loaded = false;
 
-/** The engine's error arrives as a string; anything else (a trap, say) as an Error. */
+/** The engine's errors arrive as Errors with its readable message; a trap as a RuntimeError. */
 function messageOf(err) {
   if (typeof err === 'string') return err;
   if (err && typeof err.message === 'string') return err.message;

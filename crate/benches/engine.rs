@@ -1,29 +1,34 @@
-//! Criterion benchmarks of the engine at the paper's parameters: the raw step loop (steps/s),
-//! one steady-state computation, and SWEEP-120 (ω = 0.1 … 3 in 120 points).
+//! Criterion benchmarks of the engine at the paper's parameters, through the public API only:
+//! the step loop (steps/s over a fixed number of periods, the paper's way), one steady-state
+//! computation, and SWEEP-120 (ω = 0.1 … 3 in 120 points). Every throughput is the engine's
+//! own step count, substeps of split steps included, the count the step budget bounds.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
-use vibromotor::integrals::Integrals;
 use vibromotor::known::paper;
-use vibromotor::newmark::Stepper;
 use vibromotor::{characteristics, sweep, Grid, Settings};
 
+/// About this many steps per measurement of the step loop.
 const STEPS: u64 = 1_000_000;
 
 fn step_loop(c: &mut Criterion) {
     let p = paper();
     let mut group = c.benchmark_group("newmark");
-    group.throughput(Throughput::Elements(STEPS));
     for omega in [0.1, 3.0] {
-        let stepper = Stepper::new(&p, omega, 0.005);
-        group.bench_with_input(BenchmarkId::new("steps", omega), &omega, |b, _| {
-            b.iter(|| {
-                let i = p.initial;
-                let mut s = stepper.start(0.0, i.u1, i.u2, i.v1, i.v2);
-                let mut sums = Integrals::default();
-                stepper.advance::<true>(&mut s, STEPS, &mut sums, |_| {});
-                black_box((s, sums))
-            })
+        let dt = 0.005;
+        let per_period = (2.0 * std::f64::consts::PI / omega / dt).ceil() as u64;
+        // A fixed number of whole periods, no steady-state detection: nearly all the time is
+        // spent in the step loop.
+        let settings = Settings {
+            dt: Some(dt),
+            periods: Some(STEPS.div_ceil(per_period) as u32),
+            accelerate: false,
+            ..Settings::default()
+        };
+        let steps = characteristics(&p, omega, &settings).unwrap().steps;
+        group.throughput(Throughput::Elements(steps));
+        group.bench_with_input(BenchmarkId::new("steps", omega), &omega, |b, &w| {
+            b.iter(|| black_box(characteristics(&p, w, &settings).unwrap()))
         });
     }
     group.finish();

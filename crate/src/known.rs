@@ -1,6 +1,6 @@
 //! Test models with known answers, shared by the tests and the benchmarks.
 
-use crate::model::Params;
+use crate::model::params::Params;
 
 /// The paper's parameters (13) and initial conditions (14).
 pub fn paper() -> Params {

@@ -3,31 +3,32 @@
 //!
 //! Entry points: [`characteristics`](fn@characteristics) at one ω, [`sweep`](fn@sweep) over a
 //! grid of ω, [`history`](fn@history) for time histories. Every one validates its input and
-//! returns [`Error`] rather than panic.
-//! The physics modules know nothing of the web; the WebAssembly bindings live in `wasm`.
+//! returns [`Error`] rather than panic. [`Params::from_input`] and [`Settings::from_input`]
+//! read loosely typed input (JavaScript objects, JSON) strictly: an unknown field or a value of
+//! the wrong type is refused, naming it.
+//!
+//! The layers: `model` (parameters, settings, errors), `integrators` (one interface, the
+//! penalty model by Newmark's method, the ideal clutch), `analysis` (steady state,
+//! characteristics, histories, sweeps). The physics knows nothing of the web; the WebAssembly
+//! bindings and the charts live in `wasm` and `charts`, compiled for wasm32 only.
 
-pub mod characteristics;
+mod analysis;
 #[cfg(target_arch = "wasm32")]
 pub mod charts;
-pub mod clutch;
-pub mod error;
-pub mod history;
-pub mod integrals;
+mod integrators;
 pub mod known;
 mod math;
-pub mod model;
-pub mod newmark;
-mod root;
-pub mod settings;
-pub mod steady;
-pub mod sweep;
+mod model;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use characteristics::Characteristics;
-pub use error::Error;
-pub use history::{history, History};
-pub use model::{Initial, Params};
-pub use settings::{Model, Settings, SwitchRule};
-pub use steady::{characteristics, characteristics_from, WarmStart};
-pub use sweep::{sweep, sweep_omegas, Grid, Sweep};
+pub use analysis::characteristics::Characteristics;
+pub use analysis::history::{history, History, MAX_SAMPLES};
+pub use analysis::steady::{characteristics, characteristics_from, WarmStart};
+pub use analysis::sweep::{sweep, sweep_omegas, Grid, Sweep, MAX_POINTS};
+pub use model::error::Error;
+pub use model::input::Input;
+pub use model::params::{Initial, Params};
+pub use model::settings::{
+    check_omega, Model, Settings, SwitchRule, AUTO_STEPS_PER_PERIOD, CHATTER_SAFETY, MAX_TOLERANCE,
+};

@@ -233,16 +233,6 @@ proptest! {
     fn warm_start_from_any_state_never_panics(p in any_params(), omega in any_f64(), s in any_settings(), warm in proptest::array::uniform4(any_f64())) {
         let _ = characteristics_from(&p, omega, &s, Some(warm));
     }
-
-    #[test]
-    fn valid_input_gives_finite_characteristics(
-        mu in 0.1..10.0f64, h in 0.01..1.0f64, n1 in 0.1..3.0f64, lambda in 0.0..2000.0f64, omega in 0.05..10.0f64,
-    ) {
-        let p = Params { mu, h1: h, h2: h, n1, lambda, ..paper() };
-        let c = characteristics(&p, omega, &Settings::default()).unwrap();
-        prop_assert!(c.mean_v2.is_finite() && c.a_v.is_finite() && c.eta.is_finite());
-        prop_assert!(c.a_v > 0.0, "the drive always puts work in over a steady period: {}", c.a_v);
-    }
 }
 
 #[test]

@@ -1,8 +1,6 @@
 //! Regressions for what the independent numerics review found.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
-use vibromotor::clutch::{Clutch, ClutchState};
-use vibromotor::integrals::Integrals;
 use vibromotor::known::paper;
 use vibromotor::{characteristics, Model, Params, Settings};
 
@@ -52,36 +50,6 @@ fn nearly_frictionless_mass_2_is_steady_only_with_a_balanced_energy() {
 }
 
 #[test]
-fn a_locked_clutch_with_negative_contact_force_releases_at_once() {
-    let p = paper();
-    let clutch = Clutch::new(
-        &p,
-        1.0,
-        &Settings {
-            model: Model::Clutch,
-            ..Settings::default()
-        },
-    )
-    .unwrap();
-    // Locked, moving together, with mass 1 pulled back hard by its spring: mass 1 would have to
-    // pull mass 2, which a one-way clutch cannot.
-    let mut s = ClutchState {
-        t: 0.0,
-        u1: 1.0,
-        u2: 0.0,
-        v1: 0.0,
-        v2: 0.0,
-        a1: 0.0,
-        a2: 0.0,
-        locked: true,
-    };
-    let mut sums = Integrals::default();
-    clutch.step(&mut s, &mut sums);
-    assert!(!s.locked, "still locked after a step: {s:?}");
-    assert!(s.v1 < s.v2, "mass 1 should fall behind: {s:?}");
-}
-
-#[test]
 fn tolerance_looser_than_a_thousandth_is_refused() {
     let s = Settings {
         tolerance: 1e6,
@@ -111,4 +79,46 @@ fn automatic_step_respects_the_damped_stability_limit() {
         p.stable_step()
     );
     assert!(p.stable_step() < p.chatter_bound());
+}
+
+#[test]
+fn a_clutch_jump_that_lands_outside_its_mode_does_not_stop_convergence() {
+    // Found by the independent high-precision reference (tests/reference/exact_mpmath.py): the
+    // clutch's Newton jump landed on free masses with mass 1 the faster; the next period began
+    // with a lossy lock, and the jumps cycled without converging. The reference's values:
+    let cases = [
+        (
+            Params {
+                mu: 5.0,
+                n1: 2.0,
+                ..paper()
+            },
+            1.0,
+            0.110_477_242_038_636_53,
+            0.040_796_329_391_638_325,
+        ),
+        (
+            Params {
+                h1: 0.01,
+                h2: 0.02,
+                ..paper()
+            },
+            0.5,
+            0.224_363_263_725_092_02,
+            0.158_722_833_379_689_45,
+        ),
+    ];
+    let s = Settings {
+        model: Model::Clutch,
+        ..Settings::default()
+    };
+    for (p, omega, mean_v2, eta) in cases {
+        let c = characteristics(&p, omega, &s).unwrap();
+        assert!(c.converged, "ω = {omega}: {c:?}");
+        assert!(
+            (c.mean_v2 / mean_v2 - 1.0).abs() < 1e-4,
+            "ω = {omega}: {c:?}"
+        );
+        assert!((c.eta / eta - 1.0).abs() < 1e-4, "ω = {omega}: {c:?}");
+    }
 }

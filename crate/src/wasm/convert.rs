@@ -4,7 +4,7 @@
 use wasm_bindgen::prelude::*;
 
 use crate::{
-    history, Characteristics, Error, History, Initial, Model, Params, Settings, WarmStart,
+    history, Characteristics, Error, History, Initial, Input, Model, Params, Settings, WarmStart,
 };
 
 /// An engine error as a JavaScript `Error` carrying the engine's readable message. A step
@@ -19,6 +19,38 @@ pub(super) fn js_error(e: Error) -> JsValue {
         let _ = set("needed", needed).and(set("budget", budget as f64));
     }
     error.into()
+}
+
+/// A JavaScript value as the engine's loosely typed [`Input`]. Only values JSON cannot hold
+/// (functions, symbols) fail here; `what` names the argument in the message.
+fn input(value: JsValue, what: &str) -> Result<Input, JsValue> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| {
+        let text = e.to_string();
+        let text = text.strip_prefix("Error: ").unwrap_or(&text);
+        js_message(&format!("the {what} must be a plain object: {text}"))
+    })
+}
+
+/// The parameters from a JavaScript object, read strictly ([`Params::from_input`]): an
+/// unknown field or a wrong type is refused with a message naming it. With `defaults_if_absent`
+/// `undefined` and `null` mean the paper's parameters; otherwise they are refused.
+pub(super) fn read_params(value: JsValue, defaults_if_absent: bool) -> Result<Params, JsValue> {
+    let v = input(value, "parameters")?;
+    if v == Input::Null && !defaults_if_absent {
+        return Err(js_message(
+            "the parameters must be an object, got undefined",
+        ));
+    }
+    Params::from_input(&v).map_err(js_error)
+}
+
+/// The settings from a JavaScript object, read strictly as [`read_params`] reads parameters.
+pub(super) fn read_settings(value: JsValue, defaults_if_absent: bool) -> Result<Settings, JsValue> {
+    let v = input(value, "settings")?;
+    if v == Input::Null && !defaults_if_absent {
+        return Err(js_message("the settings must be an object, got undefined"));
+    }
+    Settings::from_input(&v).map_err(js_error)
 }
 
 /// A JavaScript `Error` with the given message.

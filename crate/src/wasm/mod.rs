@@ -7,7 +7,8 @@
 //! await init();                       // also installs the panic hook (panics → console.error;
 //!                                     //   last_panic() returns the message, or undefined)
 //! const sim = new Simulator();        // the paper's parameters (13)–(14), ω = 0.1
-//! sim.set_params({ mu: 2, lambda: 100, initial: { v1: 0.05 } }); // missing fields: defaults
+//! sim.set_params({ mu: 2, lambda: 100, initial: { v1: 0.05 } }); // missing fields: defaults;
+//!                                     //   unknown fields and wrong types are refused by name
 //! sim.set_settings({ model: 'penalty', dt: null });   // 'penalty' | 'clutch'; dt null = automatic
 //! sim.set_omega(0.1);
 //! sim.set_overlay(true);              // also compute the other model (ideal clutch) alongside
@@ -28,8 +29,9 @@
 //! ```
 //!
 //! Every method that can fail throws a JavaScript `Error` whose message is the engine's
-//! one-line description, e.g. "mu must be > 0, got -1"; the simulator then keeps its previous,
-//! valid state. Series cross as one `Float64Array` per call; charts are drawn here, in Rust, on
+//! one-line description, e.g. "mu must be > 0, got -1", `unknown field "lamda" in the
+//! parameters (did you mean "lambda"?)` or `mu must be a number, got "abc"`; the simulator then
+//! keeps its previous, valid state. Series cross as one `Float64Array` per call; charts are drawn here, in Rust, on
 //! the canvases the page passes, so no series has to cross at all to be drawn.
 
 mod convert;
@@ -40,9 +42,11 @@ pub use sweep::sweep_packed;
 
 use wasm_bindgen::prelude::*;
 
-use crate::{characteristics_from, history, Characteristics, Error, History, Model};
+use crate::{characteristics_from, check_omega, history, Characteristics, History, Model};
 use crate::{Params, Settings};
-use convert::{characteristics_object, js_error, js_message, pack_history, steady_orbit, to_js};
+use convert::{
+    characteristics_object, js_error, pack_history, read_params, read_settings, steady_orbit, to_js,
+};
 
 thread_local! {
     /// The message of the last panic, kept so the page can show it: JavaScript itself only
@@ -134,11 +138,11 @@ impl Simulator {
     }
 
     /// Sets the parameters from a plain object (`{ mu, h1, h2, n1, a, f2, lambda, initial: {
-    /// u1, u2, v1, v2 } }`, missing fields default to the paper's). Invalid values are refused
-    /// with the engine's message and the previous parameters stay in effect.
+    /// u1, u2, v1, v2 } }`, missing fields default to the paper's). Invalid values, unknown
+    /// fields (`lamda`) and values of the wrong type are refused with a message naming the
+    /// field, and the previous parameters stay in effect.
     pub fn set_params(&mut self, params: JsValue) -> Result<(), JsValue> {
-        let p: Params = serde_wasm_bindgen::from_value(params)
-            .map_err(|e| js_message(&format!("invalid parameters: {e}")))?;
+        let p = read_params(params, false)?;
         p.validate().map_err(js_error)?;
         self.params = p;
         self.invalidate();
@@ -151,11 +155,11 @@ impl Simulator {
     }
 
     /// Sets the numerical settings from a plain object (`{ model, switch_rule, dt, periods,
-    /// tolerance, max_periods, accelerate, max_steps, … }`, missing fields default). Invalid
-    /// settings are refused and the previous ones stay in effect.
+    /// tolerance, max_periods, accelerate, max_steps, warm_start }`, missing fields default).
+    /// Invalid settings, unknown fields and wrong types are refused naming the field, and the
+    /// previous settings stay in effect.
     pub fn set_settings(&mut self, settings: JsValue) -> Result<(), JsValue> {
-        let s: Settings = serde_wasm_bindgen::from_value(settings)
-            .map_err(|e| js_message(&format!("invalid settings: {e}")))?;
+        let s = read_settings(settings, false)?;
         s.validate().map_err(js_error)?;
         self.settings = s;
         self.invalidate();
@@ -169,20 +173,7 @@ impl Simulator {
 
     /// Sets the excitation frequency ω; it must be finite and positive.
     pub fn set_omega(&mut self, omega: f64) -> Result<(), JsValue> {
-        if !omega.is_finite() {
-            return Err(js_error(Error::NotFinite {
-                name: "omega",
-                value: omega,
-            }));
-        }
-        if omega <= 0.0 {
-            return Err(js_error(Error::OutOfRange {
-                name: "omega",
-                value: omega,
-                min: 0.0,
-                strict: true,
-            }));
-        }
+        check_omega(omega).map_err(js_error)?;
         self.omega = omega;
         self.invalidate();
         Ok(())
@@ -274,7 +265,6 @@ impl Simulator {
     /// this thread (the page uses Web Workers instead), packed as `sweep_packed` does.
     pub fn sweep(&self, omegas: &[f64]) -> Result<Vec<f64>, JsValue> {
         // The same packing as the workers' `sweep_packed`, so the two never disagree.
-        sweep_packed(to_js(&self.params)?, to_js(&self.settings)?, omegas)
-            .map_err(|e| js_message(&e.as_string().unwrap_or_else(|| format!("{e:?}"))))
+        sweep::packed(&self.params, &self.settings, omegas)
     }
 }

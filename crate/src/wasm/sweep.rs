@@ -4,36 +4,12 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::convert::{js_error, read_params, read_settings};
 use crate::{sweep_omegas, Params, Settings, Sweep};
 
 /// The number of blocks [`sweep_packed`] returns, each `omegas.len()` long, in this order:
 /// omega, mean_v2, a_n, a_v, eta, energy_residual, periods, converged (1 or 0).
 pub const BLOCKS: usize = 8;
-
-/// serde_wasm_bindgen's message without the "Error: " its JavaScript error prints first.
-fn serde_message(e: serde_wasm_bindgen::Error) -> String {
-    let text = e.to_string();
-    text.strip_prefix("Error: ").unwrap_or(&text).to_owned()
-}
-
-/// Reads the parameters and settings from JavaScript objects; missing fields take the paper's
-/// defaults (both structs are `serde(default)`), and a value of the wrong type is refused with
-/// serde's message (e.g. `invalid params: invalid type: string "x", expected f64`).
-fn read(params: JsValue, settings: JsValue) -> Result<(Params, Settings), JsValue> {
-    let params: Params = if params.is_undefined() || params.is_null() {
-        Params::default()
-    } else {
-        serde_wasm_bindgen::from_value(params)
-            .map_err(|e| JsValue::from_str(&format!("invalid params: {}", serde_message(e))))?
-    };
-    let settings: Settings = if settings.is_undefined() || settings.is_null() {
-        Settings::default()
-    } else {
-        serde_wasm_bindgen::from_value(settings)
-            .map_err(|e| JsValue::from_str(&format!("invalid settings: {}", serde_message(e))))?
-    };
-    Ok((params, settings))
-}
 
 /// Lays a sweep out as [`BLOCKS`] consecutive blocks of `n` values, with `extra` more slots at
 /// the end left zero for the caller.
@@ -52,17 +28,31 @@ fn pack(sweep: &Sweep, extra: usize) -> Vec<f64> {
     out
 }
 
-/// Runs the engine's sweep, turning its error into the JavaScript string the page shows.
+/// Runs the engine's sweep, turning its error into the JavaScript `Error` the page shows.
 fn run(params: JsValue, settings: JsValue, omegas: &[f64]) -> Result<Sweep, JsValue> {
-    let (params, settings) = read(params, settings)?;
-    sweep_omegas(&params, omegas, &settings).map_err(|e| JsValue::from_str(&e.to_string()))
+    let (params, settings) = (read_params(params, true)?, read_settings(settings, true)?);
+    sweep_omegas(&params, omegas, &settings).map_err(js_error)
+}
+
+/// The packed sweep of the simulator's own parameters and settings, as [`sweep_packed`] packs it.
+pub(super) fn packed(
+    params: &Params,
+    settings: &Settings,
+    omegas: &[f64],
+) -> Result<Vec<f64>, JsValue> {
+    Ok(pack(
+        &sweep_omegas(params, omegas, settings).map_err(js_error)?,
+        0,
+    ))
 }
 
 /// The characteristics at each of `omegas`, as `8·n` numbers: eight consecutive blocks of `n`
 /// (omega, mean_v2, a_n, a_v, eta, energy_residual, periods, converged as 1/0).
 ///
-/// `params` and `settings` are plain objects (missing fields default to the paper's values);
-/// an invalid value is refused with the engine's one-line message, e.g. "mu must be > 0, got -1".
+/// `params` and `settings` are plain objects (missing fields default to the paper's values;
+/// `undefined` or `null` for either means all defaults); an invalid value is refused with the
+/// engine's one-line message, e.g. "mu must be > 0, got -1", and an unknown field or a wrong
+/// type with one naming the field.
 #[wasm_bindgen]
 pub fn sweep_packed(
     params: JsValue,
@@ -72,8 +62,9 @@ pub fn sweep_packed(
     Ok(pack(&run(params, settings, omegas)?, 0))
 }
 
-/// As [`sweep_packed`], with one more number at the end: the integration steps taken in all.
-/// The worker pool uses it to report steps per second without repeating the engine's step rule.
+/// As [`sweep_packed`], with one more number at the end: the integration steps taken in all,
+/// substeps included. The worker pool uses it to report steps per second without repeating the
+/// engine's step rule.
 #[wasm_bindgen]
 pub fn sweep_packed_steps(
     params: JsValue,

@@ -186,7 +186,7 @@ fn print_records(records: &[Characteristics], format: Format) -> String {
     for c in records {
         if c.dt_exceeds_chatter_bound {
             eprintln!(
-                "vibromotor: warning: at omega = {}, dt = {} exceeds the chatter bound 2mu/(lambda(1+mu)) = {}; \
+                "vibromotor: warning: at omega = {}, dt = {} exceeds the chatter bound 2/(lambda(1+1/mu)+h1+h2/mu) = {}; \
                  the coupling may chatter (omit --dt for an automatic step)",
                 c.omega, c.dt, c.chatter_bound
             );

@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::integrals::Integrals;
-use crate::model::Params;
+use crate::integrators::integrals::Integrals;
+use crate::model::params::Params;
 
 /// What the engine reports for one frequency ω: the paper's characteristics (8)–(12) over one
 /// steady period T = 2π/ω, the work each damper dissipates in it, and how it was computed.
@@ -36,7 +36,8 @@ pub struct Characteristics {
     pub energy_residual: f64,
     /// Periods integrated, the reported one included.
     pub periods: u32,
-    /// Integration steps taken in all.
+    /// Integration steps taken in all: whole steps and the substeps spent locating and crossing
+    /// switches alike, the Jacobian's periods included (the count the step budget bounds).
     pub steps: u64,
     /// Whether the state at successive period boundaries agreed within the tolerance.
     pub converged: bool,
@@ -46,7 +47,9 @@ pub struct Characteristics {
     pub dt: f64,
     /// Steps per period.
     pub steps_per_period: u64,
-    /// The chatter bound 2μ/(λ(1+μ)) on dt (infinite for λ = 0 or the ideal clutch).
+    /// The chatter bound on dt, 2/(λ(1 + 1/μ) + h1 + h2/μ): the paper's 2μ/(λ(1+μ)) sharpened
+    /// by the frictions, the bound the automatic step keeps half under (infinite for λ = 0 or
+    /// the ideal clutch).
     pub chatter_bound: f64,
     /// Fraction of the reported period during which the coupling was engaged.
     pub engaged_fraction: f64,

@@ -1,37 +1,69 @@
 //! The integrals of the characteristics (eqs. 9–11 and the energy balance), summed by the
-//! trapezoidal rule over the steps the integrators take: [`Integrals`] holds the sums, shared by
-//! the penalty model and the ideal clutch; `Trapezoid` is the penalty stepper's cheap way of
-//! summing the rule over whole steps.
+//! integrators over the pieces they take: [`Integrals`] holds the sums, the same for every
+//! integrator; [`Trapezoid`] is the fixed-step integrators' cheap way of summing the
+//! trapezoidal rule over whole steps.
 
-use crate::newmark::State;
+/// What the integrals need of a state at one instant: the two velocities and the load's phase.
+pub(crate) trait Integrand {
+    /// du1/dt.
+    fn v1(&self) -> f64;
+    /// du2/dt.
+    fn v2(&self) -> f64;
+    /// sin ωt.
+    fn sin(&self) -> f64;
+}
 
-/// Sums, over the steps taken, of the trapezoidal-rule integrals the characteristics need.
+/// The integrand values at one instant, for integrators whose state does not carry sin ωt.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Sample {
+    pub(crate) v1: f64,
+    pub(crate) v2: f64,
+    pub(crate) sin: f64,
+}
+
+impl Integrand for Sample {
+    fn v1(&self) -> f64 {
+        self.v1
+    }
+    fn v2(&self) -> f64 {
+        self.v2
+    }
+    fn sin(&self) -> f64 {
+        self.sin
+    }
+}
+
+/// Sums, over the pieces integrated, of the integrals the characteristics need, and the work
+/// it took.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Integrals {
+pub(crate) struct Integrals {
     /// ∫ du1/dt · sin ωt dt.
-    pub v1_sin: f64,
+    pub(crate) v1_sin: f64,
     /// ∫ (du1/dt)² dt.
-    pub v1_sq: f64,
+    pub(crate) v1_sq: f64,
     /// ∫ (du2/dt)² dt.
-    pub v2_sq: f64,
+    pub(crate) v2_sq: f64,
     /// ∫ s·(du1/dt − du2/dt)² dt, s the coupling switch.
-    pub w_sq_engaged: f64,
+    pub(crate) w_sq_engaged: f64,
     /// Time spent with the coupling engaged.
-    pub engaged_time: f64,
-    /// Substeps taken besides the whole steps, to locate and cross switches: part of the work.
-    pub substeps: u64,
+    pub(crate) engaged_time: f64,
+    /// Integration steps taken: whole steps and the substeps spent locating and crossing
+    /// switches alike. The one counter the step budget, the read-outs and the benchmarks use.
+    pub(crate) steps: u64,
+    /// Switches of the coupling mode crossed.
+    pub(crate) switches: u64,
 }
 
 impl Integrals {
-    /// Adds the trapezoidal rule over one step (or substep) from `a` to `b`; `half` is half its
-    /// length, `engaged` its mode.
+    /// Adds the trapezoidal rule over one piece from `a` to `b`; `half` is half its length,
+    /// `engaged` its mode.
     #[inline(always)]
-    pub fn add_piece(&mut self, a: &State, b: &State, half: f64, engaged: bool) {
-        self.v1_sin += half * (a.v1 * a.sin + b.v1 * b.sin);
-        self.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);
-        self.v2_sq += half * (a.v2 * a.v2 + b.v2 * b.v2);
+    pub(crate) fn add_piece<S: Integrand>(&mut self, a: &S, b: &S, half: f64, engaged: bool) {
+        self.v1_sin += half * (a.v1() * a.sin() + b.v1() * b.sin());
+        self.v1_sq += half * (a.v1() * a.v1() + b.v1() * b.v1());
+        self.v2_sq += half * (a.v2() * a.v2() + b.v2() * b.v2());
         if engaged {
-            let (wa, wb) = (a.v1 - a.v2, b.v1 - b.v2);
+            let (wa, wb) = (a.v1() - a.v2(), b.v1() - b.v2());
             self.w_sq_engaged += half * (wa * wa + wb * wb);
             self.engaged_time += 2.0 * half;
         }
@@ -53,14 +85,14 @@ pub(crate) struct Trapezoid {
 
 /// The integrands that every step has, whatever its mode: v1·sin ωt, v1², v2².
 #[inline(always)]
-fn integrands(s: &State) -> [f64; 3] {
-    [s.v1 * s.sin, s.v1 * s.v1, s.v2 * s.v2]
+fn integrands<S: Integrand>(s: &S) -> [f64; 3] {
+    [s.v1() * s.sin(), s.v1() * s.v1(), s.v2() * s.v2()]
 }
 
 impl Trapezoid {
     /// Starts the rule at `s`, the first stretch opening there.
     #[inline(always)]
-    pub(crate) fn open(s: &State) -> Self {
+    pub(crate) fn open<S: Integrand>(s: &S) -> Self {
         let mut rule = Self::default();
         rule.reopen(s);
         rule
@@ -68,7 +100,7 @@ impl Trapezoid {
 
     /// Opens a stretch of whole steps at `s`.
     #[inline(always)]
-    pub(crate) fn reopen(&mut self, s: &State) {
+    pub(crate) fn reopen<S: Integrand>(&mut self, s: &S) {
         for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
             *edge += f;
         }
@@ -77,12 +109,12 @@ impl Trapezoid {
     /// Closes the stretch of whole steps ending at `s`; `engaged_run` tells whether the steps
     /// just before `s` were engaged ones, whose stretch of w² closes there too.
     #[inline(always)]
-    pub(crate) fn close(&mut self, s: &State, engaged_run: bool) {
+    pub(crate) fn close<S: Integrand>(&mut self, s: &S, engaged_run: bool) {
         for (edge, f) in self.edges.iter_mut().zip(integrands(s)) {
             *edge -= f;
         }
         if engaged_run {
-            let w = s.v1 - s.v2;
+            let w = s.v1() - s.v2();
             self.edges[3] -= w * w;
         }
     }
@@ -90,17 +122,23 @@ impl Trapezoid {
     /// Adds the whole step from `a` to `b` in mode `engaged`; `engaged_run` tells whether the
     /// step before it was a whole engaged step.
     #[inline(always)]
-    pub(crate) fn add_step(&mut self, a: &State, b: &State, engaged: bool, engaged_run: bool) {
+    pub(crate) fn add_step<S: Integrand>(
+        &mut self,
+        a: &S,
+        b: &S,
+        engaged: bool,
+        engaged_run: bool,
+    ) {
         for (end, f) in self.ends.iter_mut().zip(integrands(b)) {
             *end += f;
         }
         if engaged != engaged_run {
             // A stretch of engaged steps opens or closes at a.
-            let w = a.v1 - a.v2;
+            let w = a.v1() - a.v2();
             self.edges[3] += if engaged { w * w } else { -(w * w) };
         }
         if engaged {
-            let w = b.v1 - b.v2;
+            let w = b.v1() - b.v2();
             self.ends[3] += w * w;
             self.engaged_steps += 1;
         }

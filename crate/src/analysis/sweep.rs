@@ -2,11 +2,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::characteristics::Characteristics;
-use crate::error::Error;
-use crate::model::{check, Params};
-use crate::settings::Settings;
-use crate::steady::characteristics_from;
+use crate::analysis::characteristics::Characteristics;
+use crate::analysis::steady::characteristics_from;
+use crate::model::error::Error;
+use crate::model::params::{check, Params};
+use crate::model::settings::Settings;
 
 /// A grid of ω values, evenly spaced on a linear or a logarithmic scale.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -36,12 +36,19 @@ impl Grid {
                 max: self.omega_max,
             });
         }
-        if self.points == 0 || self.points > MAX_POINTS {
+        if self.points == 0 {
             return Err(Error::OutOfRange {
                 name: "points",
-                value: self.points as f64,
+                value: 0.0,
                 min: 1.0,
                 strict: false,
+            });
+        }
+        if self.points > MAX_POINTS {
+            return Err(Error::TooLarge {
+                name: "points",
+                value: self.points as f64,
+                max: MAX_POINTS as f64,
             });
         }
         let n = self.points;
@@ -83,7 +90,7 @@ pub struct Sweep {
     pub periods: Vec<u32>,
     /// Whether the steady state was reached.
     pub converged: Vec<bool>,
-    /// Integration steps taken in all.
+    /// Integration steps taken in all, substeps included.
     pub steps: u64,
 }
 

@@ -1,12 +1,13 @@
 //! Numerical settings: model choice, time step, steady-state detection and the step budget.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
-use crate::error::Error;
-use crate::model::{check, Params};
+use super::error::Error;
+use super::input::{fields, Input};
+use super::params::{check, Params};
 
 /// Which model of the coupling to integrate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Model {
     /// The paper's model: the penalty damper Ĉ while du1/dt > du2/dt.
@@ -17,7 +18,7 @@ pub enum Model {
 }
 
 /// How the fixed-step scheme decides whether the penalty coupling acts during a step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SwitchRule {
     /// From the velocities at the start of the step, then, where du1/dt − du2/dt changes sign
@@ -32,8 +33,7 @@ pub enum SwitchRule {
 
 /// Numerical settings shared by every entry point. `Settings::default()` meets the accuracy
 /// target (1e-4 relative on v̄2, A_v and η) for the paper's parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Settings {
     /// The model of the coupling.
     pub model: Model,
@@ -74,6 +74,68 @@ impl Default for Settings {
             max_steps: 50_000_000,
             warm_start: false,
         }
+    }
+}
+
+/// The fields of [`Settings`] as input objects name them.
+const SETTINGS_FIELDS: [&str; 9] = [
+    "model",
+    "switch_rule",
+    "dt",
+    "periods",
+    "tolerance",
+    "max_periods",
+    "accelerate",
+    "max_steps",
+    "warm_start",
+];
+
+impl Settings {
+    /// Reads settings from a loosely typed object (`{ model: "penalty" | "clutch",
+    /// switch_rule: "located" | "stepstart", dt: number | null, periods: whole | null,
+    /// tolerance, max_periods, accelerate, max_steps, warm_start }`): missing fields take the
+    /// defaults; an unknown field or a value of the wrong type is refused, naming it. Ranges are
+    /// checked by [`validate`](Self::validate).
+    pub fn from_input(input: &Input) -> Result<Self, Error> {
+        let f = fields(input, "settings", "", &SETTINGS_FIELDS)?;
+        let mut s = Settings::default();
+        if let Some(i) = f.choice("model", &["penalty", "clutch"])? {
+            s.model = [Model::Penalty, Model::Clutch][i];
+        }
+        if let Some(i) = f.choice("switch_rule", &["located", "stepstart"])? {
+            s.switch_rule = [SwitchRule::Located, SwitchRule::StepStart][i];
+        }
+        if let Some(dt) = f.number_or_null("dt")? {
+            s.dt = dt;
+        }
+        if let Some(periods) = f.whole("periods", u64::from(u32::MAX), true)? {
+            s.periods = periods.map(|p| p as u32);
+        }
+        if let Some(v) = f.number("tolerance")? {
+            s.tolerance = v;
+        }
+        if let Some(Some(v)) = f.whole("max_periods", u64::from(u32::MAX), false)? {
+            s.max_periods = v as u32;
+        }
+        if let Some(v) = f.boolean("accelerate")? {
+            s.accelerate = v;
+        }
+        // JavaScript's numbers hold whole numbers exactly up to 2⁵³.
+        if let Some(Some(v)) = f.whole("max_steps", 1 << 53, false)? {
+            s.max_steps = v;
+        }
+        if let Some(v) = f.boolean("warm_start")? {
+            s.warm_start = v;
+        }
+        Ok(s)
+    }
+}
+
+/// Settings read by serde go through [`Settings::from_input`], so every reader is strict.
+impl<'de> Deserialize<'de> for Settings {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let input = Input::deserialize(deserializer)?;
+        Settings::from_input(&input).map_err(serde::de::Error::custom)
     }
 }
 
@@ -148,7 +210,7 @@ impl Settings {
     pub fn steps_per_period(&self, params: &Params, omega: f64) -> Result<u64, Error> {
         let period = 2.0 * std::f64::consts::PI / omega;
         let steps = match self.dt {
-            Some(dt) => (period / dt).ceil(),
+            Some(dt) => whole_steps(period / dt),
             None => {
                 let bound = match self.model {
                     Model::Penalty => params.stable_step(),
@@ -182,7 +244,20 @@ impl Settings {
     }
 }
 
-/// Checks ω: finite and positive.
-pub(crate) fn check_omega(omega: f64) -> Result<(), Error> {
+/// The number of steps of at most the requested size in a period that holds `ratio` of them:
+/// `ratio` rounded up, except that a ratio within rounding of a whole number N is N, so that a
+/// step given as T/N (which the division T/dt returns as N plus or minus an ulp or two) divides
+/// the period into N steps, not N + 1.
+fn whole_steps(ratio: f64) -> f64 {
+    let nearest = ratio.round();
+    if (ratio - nearest).abs() <= 4.0 * f64::EPSILON * nearest {
+        nearest
+    } else {
+        ratio.ceil()
+    }
+}
+
+/// Checks ω as every entry point does: finite and positive.
+pub fn check_omega(omega: f64) -> Result<(), Error> {
     check("omega", omega, 0.0, true)
 }

@@ -47,6 +47,30 @@ pub enum Error {
         /// The budget in force.
         budget: u64,
     },
+    /// An input object names a field the engine does not know: a misspelt field would
+    /// otherwise be ignored and the computation run with the default, a plausible wrong answer.
+    #[error(
+        "unknown field \"{field}\" in the {context}{}",
+        suggestion.map(|s| format!(" (did you mean \"{s}\"?)")).unwrap_or_default()
+    )]
+    UnknownField {
+        /// The field as written, with its path (e.g. `initial.v3`).
+        field: String,
+        /// What was being read: "parameters", "initial conditions", "settings".
+        context: &'static str,
+        /// The known field closest to it, where one is close.
+        suggestion: Option<&'static str>,
+    },
+    /// An input field holds a value of the wrong type.
+    #[error("{field} must be {expected}, got {got}")]
+    WrongType {
+        /// The field, with its path (e.g. `initial.v1`).
+        field: String,
+        /// What it must be, in words ("a number", "one of \"penalty\", \"clutch\"").
+        expected: String,
+        /// What it was, as written (strings quoted).
+        got: String,
+    },
     /// A sweep's range is empty or reversed.
     #[error("the ω range must satisfy 0 < omega_min ≤ omega_max, got {min} … {max}")]
     BadRange {

@@ -7,38 +7,39 @@
 //! the switching instants are located inside the step by regula falsi on substeps, so the time
 //! grid stays a whole number of steps per period and the scheme keeps second order.
 
-use crate::error::Error;
-use crate::integrals::Integrals;
-use crate::model::Params;
-use crate::settings::Settings;
 use nalgebra::{DMatrix, DVector};
 
-use crate::steady::{Jump, Periodic};
+use super::integrals::{Integrals, Sample};
+use super::integrator::{Integrator, Jump, Point};
+use super::newmark::Kinematics;
+use crate::model::error::Error;
+use crate::model::params::Params;
+use crate::model::settings::Settings;
 
 /// The clutch model's state.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ClutchState {
+pub(crate) struct ClutchState {
     /// Time t.
-    pub t: f64,
+    pub(crate) t: f64,
     /// Displacement of mass 1.
-    pub u1: f64,
+    pub(crate) u1: f64,
     /// Displacement of mass 2.
-    pub u2: f64,
+    pub(crate) u2: f64,
     /// Velocity of mass 1.
-    pub v1: f64,
+    pub(crate) v1: f64,
     /// Velocity of mass 2 (equal to v1 while locked).
-    pub v2: f64,
+    pub(crate) v2: f64,
     /// Acceleration of mass 1.
-    pub a1: f64,
+    pub(crate) a1: f64,
     /// Acceleration of mass 2 (equal to a1 while locked).
-    pub a2: f64,
+    pub(crate) a2: f64,
     /// Whether the masses are locked together.
-    pub locked: bool,
+    pub(crate) locked: bool,
 }
 
 /// The clutch integrator for one parameter set, frequency and step.
 #[derive(Debug, Clone)]
-pub struct Clutch {
+pub(crate) struct Clutch {
     params: Params,
     omega: f64,
     dt: f64,
@@ -51,7 +52,7 @@ const MAX_EVENTS_PER_STEP: usize = 8;
 
 impl Clutch {
     /// Validates the input and builds the integrator for one ω.
-    pub fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
+    pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
         let (steps, dt) = settings.time_grid(params, omega)?;
         Ok(Self {
             params: *params,
@@ -61,14 +62,9 @@ impl Clutch {
         })
     }
 
-    /// The time step.
-    pub fn dt(&self) -> f64 {
-        self.dt
-    }
-
     /// The state at time `t` from displacements and velocities. Where mass 1 is faster the
     /// clutch engages at once as a perfectly plastic contact that conserves momentum.
-    pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> ClutchState {
+    fn start_at(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> ClutchState {
         let mut s = ClutchState {
             t,
             u1,
@@ -116,31 +112,40 @@ impl Clutch {
         }
     }
 
-    /// One Newmark average-acceleration substep of size `h` in the current mode.
-    pub fn substep(&self, from: &ClutchState, h: f64) -> ClutchState {
+    /// One Newmark average-acceleration substep of size `h` in the current mode: the shared
+    /// predictors and correctors, with the accelerations that satisfy this mode's equations of
+    /// motion at the end of the substep.
+    fn substep(&self, from: &ClutchState, h: f64) -> ClutchState {
         let p = &self.params;
-        let (hd, q, k) = (0.5 * h, 0.25 * h * h, p.n1 * p.n1);
+        let k = p.n1 * p.n1;
         let t = from.t + h;
         let load = p.a * crate::math::sin(self.omega * t);
-        let u1p = from.u1 + h * from.v1 + q * from.a1;
-        let u2p = from.u2 + h * from.v2 + q * from.a2;
-        let v1p = from.v1 + hd * from.a1;
-        let v2p = from.v2 + hd * from.a2;
+        let pr = Kinematics {
+            u1: from.u1,
+            u2: from.u2,
+            v1: from.v1,
+            v2: from.v2,
+            a1: from.a1,
+            a2: from.a2,
+        }
+        .predict(h);
+        let (hd, q) = (pr.half, pr.quarter);
         let (a1, a2) = if from.locked {
-            let a = (load + p.f2 - (p.h1 + p.h2) * v1p - k * u1p)
+            let a = (load + p.f2 - (p.h1 + p.h2) * pr.v1 - k * pr.u1)
                 / (1.0 + p.mu + hd * (p.h1 + p.h2) + q * k);
             (a, a)
         } else {
-            let a1 = (load - p.h1 * v1p - k * u1p) / (1.0 + hd * p.h1 + q * k);
-            let a2 = (p.f2 - p.h2 * v2p) / (p.mu + hd * p.h2);
+            let a1 = (load - p.h1 * pr.v1 - k * pr.u1) / (1.0 + hd * p.h1 + q * k);
+            let a2 = (p.f2 - p.h2 * pr.v2) / (p.mu + hd * p.h2);
             (a1, a2)
         };
+        let end = pr.correct(a1, a2);
         ClutchState {
             t,
-            u1: u1p + q * a1,
-            u2: u2p + q * a2,
-            v1: v1p + hd * a1,
-            v2: v2p + hd * a2,
+            u1: end.u1,
+            u2: end.u2,
+            v1: end.v1,
+            v2: end.v2,
             a1,
             a2,
             locked: from.locked,
@@ -148,7 +153,7 @@ impl Clutch {
     }
 
     /// Advances one step of dt, locating and crossing every switch inside it.
-    pub fn step(&self, state: &mut ClutchState, sums: &mut Integrals) {
+    fn step(&self, state: &mut ClutchState, sums: &mut Integrals) {
         let t_end = state.t + self.dt;
         let mut h = self.dt;
         for event in 0..=MAX_EVENTS_PER_STEP {
@@ -166,7 +171,7 @@ impl Clutch {
                 *state = trial;
                 break;
             }
-            let (theta, iterations) = crate::root::locate_crossing(
+            let (theta, iterations) = super::root::locate_crossing(
                 |theta| {
                     let g = self.switching(&self.substep(state, theta * h));
                     (g, g > 0.0)
@@ -174,7 +179,8 @@ impl Clutch {
                 self.switching(state),
                 g1,
             );
-            sums.substeps += iterations + 1;
+            sums.steps += iterations + 1;
+            sums.switches += 1;
             let mut mid = self.substep(state, theta * h);
             self.add_piece(sums, state, &mid, theta * h);
             self.switch_mode(&mut mid);
@@ -182,6 +188,7 @@ impl Clutch {
             h *= 1.0 - theta;
         }
         state.t = t_end;
+        sums.steps += 1;
     }
 
     /// Locks free masses or frees locked ones. Locking is a perfectly plastic contact that
@@ -196,18 +203,14 @@ impl Clutch {
         self.set_accelerations(s);
     }
 
+    /// Adds the trapezoidal rule over the piece from `a` to `b`, `h` long, in `a`'s mode.
     fn add_piece(&self, sums: &mut Integrals, a: &ClutchState, b: &ClutchState, h: f64) {
-        let (sa, sb) = (
-            crate::math::sin(self.omega * a.t),
-            crate::math::sin(self.omega * b.t),
-        );
-        let half = 0.5 * h;
-        sums.v1_sin += half * (a.v1 * sa + b.v1 * sb);
-        sums.v1_sq += half * (a.v1 * a.v1 + b.v1 * b.v1);
-        sums.v2_sq += half * (a.v2 * a.v2 + b.v2 * b.v2);
-        if a.locked {
-            sums.engaged_time += h;
-        }
+        let sample = |s: &ClutchState| Sample {
+            v1: s.v1,
+            v2: s.v2,
+            sin: crate::math::sin(self.omega * s.t),
+        };
+        sums.add_piece(&sample(a), &sample(b), 0.5 * h, a.locked);
     }
 }
 
@@ -236,11 +239,16 @@ impl Clutch {
     }
 }
 
-impl Periodic for Clutch {
+impl Integrator for Clutch {
     type State = ClutchState;
+    type Record = ();
 
-    fn jump_cost(&self) -> u32 {
-        3
+    fn params(&self) -> &Params {
+        &self.params
+    }
+
+    fn omega(&self) -> f64 {
+        self.omega
     }
 
     fn steps_per_period(&self) -> u64 {
@@ -255,41 +263,51 @@ impl Periodic for Clutch {
         f64::INFINITY
     }
 
-    fn initial(&self) -> ClutchState {
-        let i = self.params.initial;
-        self.start(0.0, i.u1, i.u2, i.v1, i.v2)
+    fn start(&self, p: Point) -> ClutchState {
+        self.start_at(p.t, p.u1, p.u2, p.v1, p.v2)
     }
 
-    fn period(
+    fn point(&self, s: &ClutchState) -> Point {
+        Point {
+            t: s.t,
+            u1: s.u1,
+            u2: s.u2,
+            v1: s.v1,
+            v2: s.v2,
+        }
+    }
+
+    fn engaged(&self, s: &ClutchState) -> bool {
+        s.locked
+    }
+
+    fn advance(
         &self,
         state: &mut ClutchState,
+        steps: u64,
         sums: &mut Integrals,
-        _runs: Option<&mut Vec<crate::newmark::Segment>>,
+        _record: Option<&mut ()>,
     ) {
-        let t_end = state.t + 2.0 * std::f64::consts::PI / self.omega;
-        for _ in 0..self.steps {
+        for _ in 0..steps {
             self.step(state, sums);
         }
+    }
+
+    fn end_period(&self, state: &mut ClutchState, t_end: f64) {
         state.t = t_end;
     }
 
-    fn periodic_part(&self, s: &ClutchState) -> [f64; 3] {
-        [s.u1, s.v1, s.v2]
+    fn jump_cost(&self) -> u32 {
+        3
     }
 
-    fn u2(&self, s: &ClutchState) -> f64 {
-        s.u2
-    }
-
-    fn jump(
-        &self,
-        before: &ClutchState,
-        after: &mut ClutchState,
-        _runs: &[crate::newmark::Segment],
-    ) -> Jump {
+    fn jump(&self, before: &ClutchState, after: &mut ClutchState, _record: &()) -> Jump {
         // The boundary must be in the same mode at both ends, else the coordinates differ.
         if before.locked != after.locked {
-            return Jump::Skipped { extra_periods: 0 };
+            return Jump::Skipped {
+                extra_periods: 0,
+                extra_steps: 0,
+            };
         }
         let x0 = self.coordinates(before);
         let p0 = self.coordinates(after);
@@ -300,6 +318,7 @@ impl Periodic for Clutch {
             .fold(0.0f64, |m, v| m.max(v.abs()))
             .max(1e-12);
         let mut jacobian = DMatrix::<f64>::zeros(d, d);
+        // The Jacobian's periods are work like any other: their steps are counted.
         let mut scratch = Integrals::default();
         for j in 0..d {
             let h = 1e-7 * scale;
@@ -310,11 +329,12 @@ impl Periodic for Clutch {
             if s.locked != after.locked {
                 return Jump::Skipped {
                     extra_periods: j as u32 + 1,
+                    extra_steps: scratch.steps,
                 };
             }
             jacobian.set_column(j, &((self.coordinates(&s) - &p0) / h));
         }
-        let extra_periods = d as u32;
+        let (extra_periods, extra_steps) = (d as u32, scratch.steps);
         // Newton on F(x) = P(x) − x: x* = x₀ − (J − I)⁻¹ F(x₀).
         let Some(step) = (jacobian - DMatrix::identity(d, d))
             .lu()
@@ -326,7 +346,18 @@ impl Periodic for Clutch {
         if !x.iter().all(|v| v.is_finite()) {
             return Jump::Impossible;
         }
-        *after = self.state_at(after, &x);
-        Jump::Done { extra_periods }
+        let jumped = self.state_at(after, &x);
+        // The fixed point of the map linearised in this mode must be a state of this mode: free
+        // masses with mass 1 the faster would lock at once, a plastic impact that loses energy
+        // (and had the jumps cycle, never converging, in a review's examples); a locked pair
+        // with a negative contact force would separate. Plain periods are the safe way on.
+        if self.switching(&jumped) > 0.0 {
+            return Jump::Impossible;
+        }
+        *after = jumped;
+        Jump::Done {
+            extra_periods,
+            extra_steps,
+        }
     }
 }

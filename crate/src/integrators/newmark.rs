@@ -8,7 +8,7 @@
 //! **Switch rule.** `s = 1` (coupling engaged) for the whole step exactly when
 //! du1/dt > du2/dt at the *start* of the step, tₙ: the paper's reading of eq. (6) for a
 //! fixed-step scheme. The rule makes the discrete scheme an affine map within each mode, which
-//! the steady-state solver exploits (see [`crate::steady`]).
+//! the Newton jump of the penalty integrator exploits (`penalty.rs`).
 //!
 //! Both modes' system matrices are inverted once, when the stepper is built; the load
 //! a·sin ωt is advanced by a rotation recurrence, so the step loop calls no `sin` and allocates
@@ -16,31 +16,103 @@
 
 use nalgebra::{Matrix2, SMatrix};
 
-use crate::integrals::{Integrals, Trapezoid};
-use crate::model::Params;
+use super::integrals::{Integrals, Integrand, Trapezoid};
+use crate::model::params::Params;
 
 /// The dynamic state of the scheme: time, displacements, velocities and accelerations, and the
 /// phase of the load as (sin ωt, cos ωt).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
+pub(crate) struct State {
     /// Time t.
-    pub t: f64,
+    pub(crate) t: f64,
     /// Displacement of mass 1.
-    pub u1: f64,
+    pub(crate) u1: f64,
     /// Displacement of mass 2.
-    pub u2: f64,
+    pub(crate) u2: f64,
     /// Velocity of mass 1.
-    pub v1: f64,
+    pub(crate) v1: f64,
     /// Velocity of mass 2.
-    pub v2: f64,
+    pub(crate) v2: f64,
     /// Acceleration of mass 1.
-    pub a1: f64,
+    pub(crate) a1: f64,
     /// Acceleration of mass 2.
-    pub a2: f64,
+    pub(crate) a2: f64,
     /// sin ωt, carried by recurrence.
-    pub sin: f64,
+    pub(crate) sin: f64,
     /// cos ωt, carried by recurrence.
-    pub cos: f64,
+    pub(crate) cos: f64,
+}
+
+impl Integrand for State {
+    #[inline(always)]
+    fn v1(&self) -> f64 {
+        self.v1
+    }
+    #[inline(always)]
+    fn v2(&self) -> f64 {
+        self.v2
+    }
+    #[inline(always)]
+    fn sin(&self) -> f64 {
+        self.sin
+    }
+}
+
+/// Displacements, velocities and accelerations of both masses: what one Newmark step maps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Kinematics {
+    pub(crate) u1: f64,
+    pub(crate) u2: f64,
+    pub(crate) v1: f64,
+    pub(crate) v2: f64,
+    pub(crate) a1: f64,
+    pub(crate) a2: f64,
+}
+
+/// The predictors of one Newmark step of size h: `u* = u + h v + h²/4 a`, `v* = v + h/2 a`.
+/// The step's new accelerations follow from the equations of motion at the predictors (each
+/// model and mode has its own), and [`Predictors::correct`] completes the step.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Predictors {
+    pub(crate) u1: f64,
+    pub(crate) u2: f64,
+    pub(crate) v1: f64,
+    pub(crate) v2: f64,
+    /// h/2.
+    pub(crate) half: f64,
+    /// h²/4.
+    pub(crate) quarter: f64,
+}
+
+impl Kinematics {
+    /// The predictors of a step of size `h` from here.
+    #[inline(always)]
+    pub(crate) fn predict(&self, h: f64) -> Predictors {
+        let (half, quarter) = (0.5 * h, 0.25 * h * h);
+        Predictors {
+            u1: self.u1 + h * self.v1 + quarter * self.a1,
+            u2: self.u2 + h * self.v2 + quarter * self.a2,
+            v1: self.v1 + half * self.a1,
+            v2: self.v2 + half * self.a2,
+            half,
+            quarter,
+        }
+    }
+}
+
+impl Predictors {
+    /// The end of the step, given its new accelerations: `u = u* + h²/4 a`, `v = v* + h/2 a`.
+    #[inline(always)]
+    pub(crate) fn correct(&self, a1: f64, a2: f64) -> Kinematics {
+        Kinematics {
+            u1: self.u1 + self.quarter * a1,
+            u2: self.u2 + self.quarter * a2,
+            v1: self.v1 + self.half * a1,
+            v2: self.v2 + self.half * a2,
+            a1,
+            a2,
+        }
+    }
 }
 
 /// Per-mode coefficients of one step: the damping entries and the inverse system matrix.
@@ -66,9 +138,9 @@ struct Affine {
     force: [f64; 5],
 }
 
-/// A piece of a run, as the steady-state solver needs it to build the period map's Jacobian.
+/// A piece of a run, as the Newton jump needs it to build the period map's Jacobian.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Segment {
+pub(crate) enum Segment {
     /// `steps` consecutive whole steps in one mode.
     Run {
         /// The mode.
@@ -86,15 +158,16 @@ pub enum Segment {
 }
 
 /// The step matrix of one mode on the state (u1, v1, a1, v2, a2), without the load.
-pub type StepMatrix = SMatrix<f64, 5, 5>;
+pub(crate) type StepMatrix = SMatrix<f64, 5, 5>;
 
-/// A fixed-step Newmark integrator for one parameter set, frequency and step.
+/// A fixed-step Newmark integrator of the penalty model for one parameter set, frequency and
+/// step.
 #[derive(Debug, Clone)]
-pub struct Stepper {
+pub(crate) struct Stepper {
     /// The time step.
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// The excitation frequency ω.
-    pub omega: f64,
+    pub(crate) omega: f64,
     half_dt: f64,
     quarter_dt2: f64,
     k11: f64,
@@ -115,7 +188,7 @@ impl Stepper {
     ///
     /// The caller validates `params`, `omega` and `dt` first; with valid input both system
     /// matrices are positive definite (their determinant is at least μ) and so invertible.
-    pub fn new(params: &Params, omega: f64, dt: f64) -> Self {
+    pub(crate) fn new(params: &Params, omega: f64, dt: f64) -> Self {
         let (m, c, k, c_hat) = (
             params.mass(),
             params.damping(),
@@ -176,12 +249,11 @@ impl Stepper {
 
     /// The state at time `t` with the given displacements and velocities, its accelerations
     /// taken from the equations of motion with the coupling as the switch rule sets it there.
-    pub fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> State {
+    pub(crate) fn start(&self, t: f64, u1: f64, u2: f64, v1: f64, v2: f64) -> State {
         let (sin, cos) = crate::math::sin_cos(self.omega * t);
         let cs = &self.modes[usize::from(v1 > v2)];
         // M a = F − Cₛ v − K u with M = diag(1, μ).
-        let f1 = self.amplitude * sin - cs.c11 * v1 - cs.c12 * v2 - self.k11 * u1;
-        let f2 = self.f2 - cs.c12 * v1 - cs.c22 * v2;
+        let (f1, f2) = self.residual(cs, self.amplitude * sin, self.f2, u1, v1, v2);
         State {
             t,
             u1,
@@ -195,9 +267,19 @@ impl Stepper {
         }
     }
 
+    /// The equations of motion's right-hand side F − Cₛ v − K u of mode `m` for the loads
+    /// (`load1`, `load2`) on the two masses, at displacement u1 and velocities v1, v2.
+    #[inline(always)]
+    fn residual(&self, m: &Mode, load1: f64, load2: f64, u1: f64, v1: f64, v2: f64) -> (f64, f64) {
+        (
+            load1 - m.c11 * v1 - m.c12 * v2 - self.k11 * u1,
+            load2 - m.c12 * v1 - m.c22 * v2,
+        )
+    }
+
     /// Advances `state` by one step and returns whether the coupling was engaged in it.
     #[inline(always)]
-    pub fn step(&self, state: &mut State) -> bool {
+    pub(crate) fn step(&self, state: &mut State) -> bool {
         let engaged = state.v1 > state.v2;
         // A branch rather than an index keeps the coefficient loads off the step-to-step
         // dependency chain: the mode holds for hundreds of steps, so the branch predicts well.
@@ -261,7 +343,8 @@ impl Stepper {
         state.t += self.dt;
     }
 
-    /// Takes `steps` steps, adding the trapezoidal-rule integrals of each step to `sums`.
+    /// Takes `steps` steps, adding the trapezoidal-rule integrals of each step, the steps and
+    /// the substeps of split steps, and the switches crossed, to `sums`.
     ///
     /// With `LOCATED`, a step across which du1/dt − du2/dt changes sign against its mode is
     /// split at the instant the relative velocity vanishes (found by regula falsi on Newmark
@@ -271,7 +354,7 @@ impl Stepper {
     /// Calls `segment` for each run of whole steps in one mode and for each split step, in
     /// order, so that the steady-state solver can build the period map's Jacobian.
     #[inline]
-    pub fn advance<const LOCATED: bool>(
+    pub(crate) fn advance<const LOCATED: bool>(
         &self,
         state: &mut State,
         steps: u64,
@@ -312,6 +395,7 @@ impl Stepper {
         }
         rule.close(state, run_len > 0 && run_mode);
         rule.finish(sums, self.dt);
+        sums.steps += steps;
         if run_len > 0 {
             segment(Segment::Run {
                 engaged: run_mode,
@@ -336,7 +420,7 @@ impl Stepper {
         // mode must change.
         let sign = if engaged { -1.0 } else { 1.0 };
         let g = |s: &State| sign * (s.v1 - s.v2);
-        let (theta, iterations) = crate::root::locate_crossing(
+        let (theta, iterations) = super::root::locate_crossing(
             |theta| {
                 let s = self.substep(before, theta * self.dt, engaged);
                 (g(&s), (s.v1 > s.v2) != engaged)
@@ -344,7 +428,10 @@ impl Stepper {
             g(before),
             g(after),
         );
-        acc.substeps += iterations + 2;
+        // The plain step that found the crossing is counted with the whole steps; the search's
+        // substeps and the two that replace it are counted here.
+        acc.steps += iterations + 2;
+        acc.switches += 1;
         let mid = self.substep(before, theta * self.dt, engaged);
         let mut end = self.substep(&mid, (1.0 - theta) * self.dt, !engaged);
         end.t = after.t;
@@ -367,54 +454,80 @@ impl Stepper {
 
     /// One Newmark step of arbitrary size `h` in the given mode, its system matrix inverted on
     /// the spot: used only to split the few steps in which the coupling switches.
-    pub fn substep(&self, from: &State, h: f64, engaged: bool) -> State {
+    pub(crate) fn substep(&self, from: &State, h: f64, engaged: bool) -> State {
         let m = &self.modes[usize::from(engaged)];
-        let (hd, q) = (0.5 * h, 0.25 * h * h);
         let t = from.t + h;
         let (sin, cos) = crate::math::sin_cos(self.omega * t);
-        let u1p = from.u1 + h * from.v1 + q * from.a1;
-        let u2p = from.u2 + h * from.v2 + q * from.a2;
-        let v1p = from.v1 + hd * from.a1;
-        let v2p = from.v2 + hd * from.a2;
-        let r1 = self.amplitude * sin - m.c11 * v1p - m.c12 * v2p - self.k11 * u1p;
-        let r2 = self.f2 - m.c12 * v1p - m.c22 * v2p;
-        let [i11, i12, i21, i22] = self.system_inverse(m, h);
-        let a1 = i11 * r1 + i12 * r2;
-        let a2 = i21 * r1 + i22 * r2;
+        let k = self.newmark_step(m, &kinematics(from), h, self.amplitude * sin, self.f2);
         State {
             t,
-            u1: u1p + q * a1,
-            u2: u2p + q * a2,
-            v1: v1p + hd * a1,
-            v2: v2p + hd * a2,
-            a1,
-            a2,
+            u1: k.u1,
+            u2: k.u2,
+            v1: k.v1,
+            v2: k.v2,
+            a1: k.a1,
+            a2: k.a2,
             sin,
             cos,
         }
     }
 
-    /// The matrix that maps (u1, v1, a1, v2, a2) before a step of size `h` in the given mode to
-    /// the same quantities after it, the load left out: the linear part of the affine step.
-    pub fn step_matrix(&self, engaged: bool, h: f64) -> StepMatrix {
-        let m = &self.modes[usize::from(engaged)];
+    /// Newmark's step of size `h` in mode `m` under the loads (`load1`, `load2`) at its end:
+    /// the predictors, the accelerations that satisfy the equations of motion there, the
+    /// correctors.
+    #[inline(always)]
+    fn newmark_step(
+        &self,
+        m: &Mode,
+        from: &Kinematics,
+        h: f64,
+        load1: f64,
+        load2: f64,
+    ) -> Kinematics {
+        let p = from.predict(h);
+        let (r1, r2) = self.residual(m, load1, load2, p.u1, p.v1, p.v2);
         let [i11, i12, i21, i22] = self.system_inverse(m, h);
-        let (hd, q) = (0.5 * h, 0.25 * h * h);
-        // Predictors as rows over x = (u1, v1, a1, v2, a2).
-        let u1p = [1.0, h, q, 0.0, 0.0];
-        let v1p = [0.0, 1.0, hd, 0.0, 0.0];
-        let v2p = [0.0, 0.0, 0.0, 1.0, hd];
+        p.correct(i11 * r1 + i12 * r2, i21 * r1 + i22 * r2)
+    }
+
+    /// The matrix that maps (u1, v1, a1, v2, a2) before a step of size `h` in the given mode to
+    /// the same quantities after it, the load left out: the linear part of the affine step,
+    /// column by column the step of a unit state.
+    pub(crate) fn step_matrix(&self, engaged: bool, h: f64) -> StepMatrix {
+        let m = &self.modes[usize::from(engaged)];
         let mut out = StepMatrix::zeros();
         for j in 0..5 {
-            let r1 = -m.c11 * v1p[j] - m.c12 * v2p[j] - self.k11 * u1p[j];
-            let r2 = -m.c12 * v1p[j] - m.c22 * v2p[j];
-            let (a1, a2) = (i11 * r1 + i12 * r2, i21 * r1 + i22 * r2);
-            out[(0, j)] = u1p[j] + q * a1;
-            out[(1, j)] = v1p[j] + hd * a1;
-            out[(2, j)] = a1;
-            out[(3, j)] = v2p[j] + hd * a2;
-            out[(4, j)] = a2;
+            let mut x = [0.0; 5];
+            x[j] = 1.0;
+            let unit = Kinematics {
+                u1: x[0],
+                u2: 0.0,
+                v1: x[1],
+                a1: x[2],
+                v2: x[3],
+                a2: x[4],
+            };
+            let k = self.newmark_step(m, &unit, h, 0.0, 0.0);
+            for (r, v) in [k.u1, k.v1, k.a1, k.v2, k.a2].into_iter().enumerate() {
+                out[(r, j)] = v;
+            }
         }
         out
     }
 }
+
+/// The displacements, velocities and accelerations of a state.
+#[inline(always)]
+fn kinematics(s: &State) -> Kinematics {
+    Kinematics {
+        u1: s.u1,
+        u2: s.u2,
+        v1: s.v1,
+        v2: s.v2,
+        a1: s.a1,
+        a2: s.a2,
+    }
+}
+
+#[cfg(test)]
+mod tests;

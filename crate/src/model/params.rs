@@ -6,13 +6,13 @@
 //! mass 2 forward but never pull it back.
 
 use nalgebra::{Matrix2, Vector2};
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
-use crate::error::Error;
+use super::error::Error;
+use super::input::{fields, Input};
 
 /// Initial conditions of eq. (14): displacements and velocities of both masses at t = 0.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Initial {
     /// u1(0).
     pub u1: f64,
@@ -38,8 +38,7 @@ impl Default for Initial {
 
 /// The physical parameters of eqs. (2)–(7); the excitation frequency ω is passed separately
 /// because sweeps vary it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Params {
     /// μ, the mass of the second element (mass 1 is the unit of mass).
     pub mu: f64,
@@ -72,6 +71,60 @@ impl Default for Params {
             lambda: 100.0,
             initial: Initial::default(),
         }
+    }
+}
+
+/// The fields of [`Params`] as input objects name them.
+const PARAM_FIELDS: [&str; 8] = ["mu", "h1", "h2", "n1", "a", "f2", "lambda", "initial"];
+
+/// The fields of [`Initial`].
+const INITIAL_FIELDS: [&str; 4] = ["u1", "u2", "v1", "v2"];
+
+impl Params {
+    /// Reads parameters from a loosely typed object (`{ mu, h1, h2, n1, a, f2, lambda,
+    /// initial: { u1, u2, v1, v2 } }`): missing fields take the paper's values; an unknown
+    /// field or a value of the wrong type is refused, naming it. Ranges are not checked here
+    /// ([`validate`](Self::validate) does).
+    pub fn from_input(input: &Input) -> Result<Self, Error> {
+        let f = fields(input, "parameters", "", &PARAM_FIELDS)?;
+        let mut p = Params::default();
+        let slots: [(&str, &mut f64); 7] = [
+            ("mu", &mut p.mu),
+            ("h1", &mut p.h1),
+            ("h2", &mut p.h2),
+            ("n1", &mut p.n1),
+            ("a", &mut p.a),
+            ("f2", &mut p.f2),
+            ("lambda", &mut p.lambda),
+        ];
+        for (name, slot) in slots {
+            if let Some(v) = f.number(name)? {
+                *slot = v;
+            }
+        }
+        if let Some(initial) = f.get("initial") {
+            let g = fields(initial, "initial conditions", "initial.", &INITIAL_FIELDS)?;
+            let i = &mut p.initial;
+            for (name, slot) in [
+                ("u1", &mut i.u1),
+                ("u2", &mut i.u2),
+                ("v1", &mut i.v1),
+                ("v2", &mut i.v2),
+            ] {
+                if let Some(v) = g.number(name)? {
+                    *slot = v;
+                }
+            }
+        }
+        Ok(p)
+    }
+}
+
+/// Parameters read by serde go through [`Params::from_input`], so every reader is strict.
+impl<'de> Deserialize<'de> for Params {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let input = Input::deserialize(deserializer)?;
+        Params::from_input(&input).map_err(serde::de::Error::custom)
     }
 }
 

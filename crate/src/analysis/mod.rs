@@ -1,0 +1,8 @@
+//! The analysis layer: what is computed from the integrators — the steady state and its
+//! characteristics (eqs. 8–12), time histories, and sweeps over ω — each written once against
+//! the integrator interface.
+
+pub(crate) mod characteristics;
+pub(crate) mod history;
+pub(crate) mod steady;
+pub(crate) mod sweep;

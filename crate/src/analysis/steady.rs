@@ -1,0 +1,252 @@
+//! Steady state: detected by comparing the state at successive period boundaries, optionally
+//! reached sooner by Newton's method on the period map.
+//!
+//! u2 grows without bound, but u1, du1/dt and du2/dt are periodic in steady motion, so the
+//! solver integrates whole periods T = 2π/ω (a whole number of steps each) and stops when those
+//! three change by less than the tolerance, relative to their scale over the period. A fixed
+//! number of periods (the paper's way) is available too.
+//!
+//! **Acceleration.** After a period the integrator may jump to the fixed point of its period
+//! map (Newton's method; each integrator knows its own Jacobian: the product of the step
+//! matrices for the penalty model, finite differences for the clutch's kinked map), and the
+//! solver integrates the next period to *check*: convergence is still detected, never assumed.
+//! A jump is refused when it is implausibly large, undone when the period that checks it does
+//! not balance its energy, and where the period after a jump changes no less than the one
+//! before it, the solver stops jumping and continues with plain periods.
+//!
+//! The work is counted in integration steps, substeps and the Jacobian's periods included, and
+//! bounded by the step budget.
+
+use crate::analysis::characteristics::Characteristics;
+use crate::integrators::integrals::Integrals;
+use crate::integrators::integrator::{Integrator, Jump, Point, Record, Task};
+use crate::model::error::Error;
+use crate::model::params::Params;
+use crate::model::settings::Settings;
+
+/// The scales of (u1, du1/dt, du2/dt) over a period: rms(du1/dt)/ω, rms(du1/dt), rms(du2/dt).
+fn component_scales(sums: &Integrals, period: f64, omega: f64) -> [f64; 3] {
+    let rms_v1 = (sums.v1_sq / period).sqrt();
+    let rms_v2 = (sums.v2_sq / period).sqrt();
+    [rms_v1 / omega, rms_v1, rms_v2]
+}
+
+/// The relative change of the periodic part between two boundaries, each component against
+/// its scale over the period (the rms of du1/dt and du2/dt, and rms(du1/dt)/ω for u1).
+fn relative_change(a: [f64; 3], b: [f64; 3], sums: &Integrals, period: f64, omega: f64) -> f64 {
+    let scale = component_scales(sums, period, omega);
+    (0..3)
+        .map(|i| {
+            let d = (a[i] - b[i]).abs();
+            if d == 0.0 {
+                0.0
+            } else {
+                d / scale[i].max(f64::MIN_POSITIVE)
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The periodic part compared between boundaries: (u1, du1/dt, du2/dt).
+fn periodic_part(p: Point) -> [f64; 3] {
+    [p.u1, p.v1, p.v2]
+}
+
+/// Runs `integrator` to steady state (or for a fixed number of periods) from `start`, or from
+/// the initial conditions, and returns the characteristics of the last period and the state
+/// it ended in.
+pub(crate) fn solve<I: Integrator>(
+    integrator: &I,
+    settings: &Settings,
+    start: Option<I::State>,
+) -> Result<(Characteristics, I::State), Error> {
+    let (params, omega) = (integrator.params(), integrator.omega());
+    let n = integrator.steps_per_period();
+    let budget_periods = (settings.max_steps / n.max(1)).min(u64::from(u32::MAX)) as u32;
+    let max_periods = match settings.periods {
+        Some(p) => {
+            if u64::from(p) * n > settings.max_steps {
+                return Err(Error::StepBudget {
+                    needed: p as f64 * n as f64,
+                    budget: settings.max_steps,
+                });
+            }
+            p
+        }
+        None => settings.max_periods.min(budget_periods),
+    };
+    if max_periods == 0 {
+        return Err(Error::StepBudget {
+            needed: n as f64,
+            budget: settings.max_steps,
+        });
+    }
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let mut state = start.unwrap_or_else(|| integrator.initial());
+    let mut accelerate = settings.accelerate && settings.periods.is_none();
+    let mut record = I::Record::default();
+    let mut last_change = f64::INFINITY;
+    // The state a jump started from, kept until the period after it confirms the jump.
+    let mut pre_jump: Option<I::State> = None;
+    // Periods integrated only to build a Jacobian count as periods done, and every step taken
+    // (substeps included) as work: the budget bounds the work, not only the whole steps.
+    let mut extra = 0u32;
+    let mut work = 0u64;
+    for k in 1..=max_periods {
+        let before = state;
+        let mut sums = Integrals::default();
+        record.clear();
+        integrator.period(&mut state, &mut sums, accelerate.then_some(&mut record));
+        work += sums.steps;
+        let (from, to) = (integrator.point(&before), integrator.point(&state));
+        let change = relative_change(periodic_part(from), periodic_part(to), &sums, period, omega);
+        let converged = change <= settings.tolerance;
+        let out_of_work = work >= settings.max_steps && settings.periods.is_none();
+        if converged || k == max_periods || out_of_work || !change.is_finite() {
+            let mut c = Characteristics::from_period(
+                params,
+                omega,
+                &sums,
+                to.u2 - from.u2,
+                integrator.dt(),
+                n,
+                integrator.chatter_bound(),
+            );
+            // A jump through a nearly singular Jacobian can land on a state that repeats only
+            // because it is absurdly large; the energy balance gives it away. Go back to where
+            // the jump started and continue with plain periods.
+            if let Some(origin) = pre_jump.filter(|_| converged && !out_of_work && k < max_periods)
+            {
+                if c.energy_residual.is_nan() || c.energy_residual.abs() > JUMP_RESIDUAL_LIMIT {
+                    state = origin;
+                    accelerate = false;
+                    pre_jump = None;
+                    continue;
+                }
+            }
+            c.periods = k + extra;
+            c.steps = work;
+            c.converged = converged;
+            c.change = change;
+            return Ok((c, state));
+        }
+        if pre_jump.take().is_some() && change >= last_change {
+            // The jump did not bring the boundary states closer: the map is not as linear here
+            // as Newton assumes, so plain periods take over.
+            accelerate = false;
+        }
+        if accelerate {
+            // Plain periods shrink the change by about change/last_change each; where they
+            // would reach the tolerance in no more periods than a jump costs, jumping is waste.
+            let ratio = change / last_change;
+            let plain_periods =
+                crate::math::ln(settings.tolerance / change) / crate::math::ln(ratio);
+            let cost = integrator.jump_cost();
+            let worth_it = cost == 0 || (ratio < 1.0 && plain_periods > f64::from(cost + 1));
+            if worth_it {
+                let origin = state;
+                match integrator.jump(&before, &mut state, &record) {
+                    Jump::Done {
+                        extra_periods,
+                        extra_steps,
+                    } => {
+                        extra += extra_periods;
+                        work += extra_steps;
+                        if plausible_jump(
+                            &periodic_part(integrator.point(&origin)),
+                            &periodic_part(integrator.point(&state)),
+                            &sums,
+                            period,
+                            omega,
+                        ) {
+                            pre_jump = Some(origin);
+                        } else {
+                            state = origin;
+                            accelerate = false;
+                        }
+                    }
+                    Jump::Skipped {
+                        extra_periods,
+                        extra_steps,
+                    } => {
+                        extra += extra_periods;
+                        work += extra_steps;
+                    }
+                    Jump::Impossible => accelerate = false,
+                }
+            }
+        }
+        last_change = change;
+    }
+    unreachable!("the loop returns at its last period")
+}
+
+/// The largest relative energy-balance residual accepted on the period that confirms a jump.
+const JUMP_RESIDUAL_LIMIT: f64 = 1e-3;
+
+/// How many times its scale over the period a jump may move any component of the state.
+const JUMP_LIMIT: f64 = 100.0;
+
+/// Whether a Newton jump from `from` to `to` stays within [`JUMP_LIMIT`] times the scale of
+/// each component (its rms over the period just integrated, or its own size if larger). Far
+/// larger jumps come from a nearly singular Jacobian, as when h2 ≈ 0 leaves mass 2 almost
+/// without relaxation.
+fn plausible_jump(
+    from: &[f64; 3],
+    to: &[f64; 3],
+    sums: &Integrals,
+    period: f64,
+    omega: f64,
+) -> bool {
+    let scale = component_scales(sums, period, omega);
+    (0..3).all(|i| (to[i] - from[i]).abs() <= JUMP_LIMIT * scale[i].max(from[i].abs()))
+}
+
+/// A steady state carried from one ω of a sweep to the next: (u1, u2, du1/dt, du2/dt) at a
+/// period boundary, where the load's phase is zero whatever ω.
+pub type WarmStart = [f64; 4];
+
+/// The characteristics of the penalty or clutch model at one ω over its steady period.
+pub fn characteristics(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+) -> Result<Characteristics, Error> {
+    characteristics_from(params, omega, settings, None).map(|(c, _)| c)
+}
+
+/// As [`characteristics`], starting from `warm` instead of the initial conditions when given;
+/// also returns the final period-boundary state, to warm-start a neighbouring ω.
+pub fn characteristics_from(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    warm: Option<WarmStart>,
+) -> Result<(Characteristics, WarmStart), Error> {
+    crate::integrators::run(params, omega, settings, Steady { settings, warm })
+}
+
+/// Steady state as a computation any integrator can run.
+struct Steady<'a> {
+    settings: &'a Settings,
+    warm: Option<WarmStart>,
+}
+
+impl Task for Steady<'_> {
+    type Output = (Characteristics, WarmStart);
+
+    fn run<I: Integrator>(self, integrator: &I) -> Result<Self::Output, Error> {
+        let start = self.warm.map(|[u1, u2, v1, v2]| {
+            integrator.start(Point {
+                t: 0.0,
+                u1,
+                u2,
+                v1,
+                v2,
+            })
+        });
+        let (c, end) = solve(integrator, self.settings, start)?;
+        let p = integrator.point(&end);
+        Ok((c, [p.u1, p.u2, p.v1, p.v2]))
+    }
+}

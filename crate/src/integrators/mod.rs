@@ -1,0 +1,40 @@
+//! The integrators of the model, behind one interface ([`integrator::Integrator`]): the
+//! paper's penalty model by Newmark's method (`penalty.rs` on `newmark.rs`) and the ideal
+//! clutch (`clutch.rs`). [`run`] is the one place that picks the integrator the settings ask
+//! for; everything in `analysis` is written against the interface.
+
+pub(crate) mod clutch;
+pub(crate) mod integrals;
+pub(crate) mod integrator;
+pub(crate) mod newmark;
+pub(crate) mod penalty;
+pub(crate) mod root;
+
+use crate::model::error::Error;
+use crate::model::params::Params;
+use crate::model::settings::{Model, Settings, SwitchRule};
+use clutch::Clutch;
+use integrator::Task;
+use penalty::Penalty;
+
+/// Builds the integrator `settings` choose for `params` at `omega` (validating all three) and
+/// runs `task` with it.
+pub(crate) fn run<T: Task>(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    task: T,
+) -> Result<T::Output, Error> {
+    match (settings.model, settings.switch_rule) {
+        (Model::Penalty, SwitchRule::Located) => {
+            task.run(&Penalty::<true>::new(params, omega, settings)?)
+        }
+        (Model::Penalty, SwitchRule::StepStart) => {
+            task.run(&Penalty::<false>::new(params, omega, settings)?)
+        }
+        (Model::Clutch, _) => task.run(&Clutch::new(params, omega, settings)?),
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,91 @@
+//! Properties of the engine on *valid* input, generated over ranges a user of the page can
+//! reach: every request is answered, with finite characteristics of a converged steady state
+//! whose energy balances, and bookkeeping that agrees with itself. (`bad_input.rs` covers
+//! invalid and hostile input; here nothing generated is refused.)
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
+
+use proptest::prelude::*;
+use vibromotor::{characteristics, history, Initial, Model, Params, Settings};
+
+/// Parameters a user can set on the page, kept where the default step budget suffices: λ up to
+/// 500 at μ ≥ 0.2 needs at most about 2·10⁵ steps per period at ω ≥ 0.1.
+fn valid_params() -> impl Strategy<Value = Params> {
+    (
+        (0.2..10.0f64, 0.02..1.0f64, 0.02..1.0f64, 0.2..3.0f64),
+        (0.05..2.0f64, -0.01..0.01f64, 0.0..500.0f64),
+        proptest::array::uniform4(-0.5..0.5f64),
+    )
+        .prop_map(|((mu, h1, h2, n1), (a, f2, lambda), i)| Params {
+            mu,
+            h1,
+            h2,
+            n1,
+            a,
+            f2,
+            lambda,
+            initial: Initial {
+                u1: i[0],
+                u2: i[1],
+                v1: i[2],
+                v2: i[3],
+            },
+        })
+}
+
+fn model() -> impl Strategy<Value = Model> {
+    prop_oneof![Just(Model::Penalty), Just(Model::Clutch)]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn valid_input_reaches_a_steady_state_that_balances(
+        p in valid_params(), omega in 0.1..5.0f64, model in model(),
+    ) {
+        let s = Settings { model, ..Settings::default() };
+        let c = characteristics(&p, omega, &s).unwrap();
+        prop_assert!(c.converged, "no steady state: {c:?}");
+        prop_assert!(c.change <= s.tolerance, "converged with change {}", c.change);
+        for (name, v) in [("mean_v2", c.mean_v2), ("a_n", c.a_n), ("a_v", c.a_v), ("energy_residual", c.energy_residual)] {
+            prop_assert!(v.is_finite(), "{name} = {v}");
+        }
+        prop_assert!(c.eta.is_finite() || c.a_v == 0.0);
+        // The discretisation error of the automatic step is about 1e-5 of the work put in.
+        prop_assert!(c.energy_residual.abs() < 1e-3, "energy residual {:e}: {c:?}", c.energy_residual);
+        let a_n = p.f2 * c.mean_v2 * 2.0 * std::f64::consts::PI / omega;
+        prop_assert!((c.a_n - a_n).abs() <= 1e-14 * a_n.abs(), "A_n {} vs f2·v̄2·T {a_n}", c.a_n);
+        prop_assert!(c.periods >= 1 && c.periods <= s.max_periods);
+        prop_assert!(c.steps >= u64::from(c.periods) * c.steps_per_period);
+        prop_assert!(c.steps <= s.max_steps);
+        prop_assert!((0.0..=1.0).contains(&c.engaged_fraction), "{}", c.engaged_fraction);
+    }
+
+    #[test]
+    fn a_fixed_number_of_periods_is_exactly_what_is_integrated(
+        p in valid_params(), omega in 0.3..5.0f64, periods in 1u32..6, model in model(),
+    ) {
+        let s = Settings { model, periods: Some(periods), ..Settings::default() };
+        let c = characteristics(&p, omega, &s).unwrap();
+        prop_assert_eq!(c.periods, periods);
+        prop_assert!(c.steps >= u64::from(periods) * c.steps_per_period);
+        // `converged` says whether the last two boundaries agree, whatever the periods.
+        prop_assert_eq!(c.converged, c.change <= s.tolerance);
+    }
+
+    #[test]
+    fn histories_are_finite_and_sampled_as_asked(
+        p in valid_params(), omega in 0.3..5.0f64, model in model(), t_end in 1.0..60.0f64, n in 2usize..3000,
+    ) {
+        let s = Settings { model, ..Settings::default() };
+        let h = history(&p, omega, &s, t_end, n).unwrap();
+        prop_assert!(h.len() >= 2 && h.len() <= n + 2, "{} samples for {n}", h.len());
+        prop_assert_eq!(h.t[0], 0.0);
+        prop_assert!(*h.t.last().unwrap() >= t_end - 1e-9);
+        prop_assert!(h.t.windows(2).all(|w| w[1] > w[0]));
+        for series in [&h.u1, &h.u2, &h.v1, &h.v2] {
+            prop_assert!(series.iter().all(|v| v.is_finite()));
+        }
+        prop_assert_eq!((h.u1[0], h.v1[0]), (p.initial.u1, if model == Model::Clutch { h.v1[0] } else { p.initial.v1 }));
+    }
+}

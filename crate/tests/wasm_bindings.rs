@@ -1,0 +1,99 @@
+//! The bindings read their input strictly: a misspelt or mistyped field is refused with a
+//! message naming it (and the field meant, where one is close), never run with the default.
+//! Runs under `wasm-pack test --node crate`.
+#![cfg(target_arch = "wasm32")]
+
+use vibromotor::wasm::{sweep_packed, Simulator};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+/// A JavaScript object from JSON text.
+fn js(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).expect("valid JSON")
+}
+
+/// The message of a thrown JavaScript `Error`.
+fn message(e: JsValue) -> String {
+    js_sys::Error::from(e).message().into()
+}
+
+#[wasm_bindgen_test]
+fn a_misspelt_parameter_is_refused_naming_it_and_the_one_meant() {
+    let e = sweep_packed(js(r#"{"lamda": 1000}"#), js("{}"), &[1.0]).unwrap_err();
+    assert_eq!(
+        message(e),
+        "unknown field \"lamda\" in the parameters (did you mean \"lambda\"?)"
+    );
+    let mut sim = Simulator::new();
+    let e = sim.set_params(js(r#"{"Mu": 3}"#)).unwrap_err();
+    assert_eq!(
+        message(e),
+        "unknown field \"Mu\" in the parameters (did you mean \"mu\"?)"
+    );
+    let e = sim
+        .set_params(js(r#"{"initial": {"v3": 0.1}}"#))
+        .unwrap_err();
+    assert!(message(e).contains("\"initial.v3\""));
+}
+
+#[wasm_bindgen_test]
+fn a_misspelt_setting_is_refused() {
+    let e = sweep_packed(js("{}"), js(r#"{"modle": "clutch"}"#), &[1.0]).unwrap_err();
+    assert_eq!(
+        message(e),
+        "unknown field \"modle\" in the settings (did you mean \"model\"?)"
+    );
+    let mut sim = Simulator::new();
+    let e = sim.set_settings(js(r#"{"dtt": 0.01}"#)).unwrap_err();
+    assert!(message(e).starts_with("unknown field \"dtt\" in the settings"));
+}
+
+#[wasm_bindgen_test]
+fn a_mistyped_value_is_refused_naming_its_field() {
+    let mut sim = Simulator::new();
+    let e = sim.set_params(js(r#"{"mu": "abc"}"#)).unwrap_err();
+    assert_eq!(message(e), "mu must be a number, got \"abc\"");
+    let e = sim.set_settings(js(r#"{"model": "clutchh"}"#)).unwrap_err();
+    assert_eq!(
+        message(e),
+        "model must be one of \"penalty\", \"clutch\", got \"clutchh\""
+    );
+    let e = sim.set_settings(js(r#"{"periods": 2.5}"#)).unwrap_err();
+    assert_eq!(
+        message(e),
+        "periods must be a whole number or null, got 2.5"
+    );
+    let e = sweep_packed(js(r#"{"initial": 5}"#), JsValue::NULL, &[1.0]).unwrap_err();
+    assert_eq!(
+        message(e),
+        "the initial conditions must be an object, got 5"
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_refused_input_leaves_the_simulator_as_it_was() {
+    let mut sim = Simulator::new();
+    sim.set_params(js(r#"{"mu": 3}"#)).unwrap();
+    let before = js_sys::JSON::stringify(&sim.params().unwrap()).unwrap();
+    assert!(sim.set_params(js(r#"{"mu": 4, "lamda": 1}"#)).is_err());
+    assert!(sim.set_params(JsValue::UNDEFINED).is_err());
+    let after = js_sys::JSON::stringify(&sim.params().unwrap()).unwrap();
+    assert_eq!(before, after);
+}
+
+#[wasm_bindgen_test]
+fn well_formed_input_is_read_with_defaults_for_what_is_missing() {
+    let omegas = [0.5, 3.0];
+    let given = sweep_packed(
+        js(r#"{"mu": 2, "initial": {"v1": 0.05}}"#),
+        js("{}"),
+        &omegas,
+    );
+    let defaults = sweep_packed(JsValue::UNDEFINED, JsValue::NULL, &omegas);
+    assert_eq!(given.unwrap(), defaults.unwrap());
+    let other = sweep_packed(js(r#"{"mu": 3}"#), js(r#"{"dt": null}"#), &omegas).unwrap();
+    assert_ne!(
+        other[2],
+        sweep_packed(JsValue::NULL, JsValue::NULL, &omegas).unwrap()[2]
+    );
+}
