@@ -61,6 +61,17 @@ test('wasm-bindgen is pinned with "=" to the version in Cargo.lock', () => {
   assert.equal(locked[1], pin[1]);
 });
 
+/**
+ * The packages whose install scripts may run, each for a reason checked by hand: an install
+ * script is where a package would download something from outside the registry.
+ * - binaryen: its script only marks the bundled wasm-opt executable.
+ * - esbuild (the single-file build): its postinstall checks that the binary of the optional
+ *   package @esbuild/linux-x64, which npm installs from the registry, is in place (and else
+ *   fetches that same package from the registry); npm may leave it unapproved, and esbuild
+ *   works regardless (TOOLCHAIN.md).
+ */
+const INSTALL_SCRIPTS_ALLOWED = ['binaryen', 'esbuild'];
+
 test('npm dependencies download no browser and bring npm\'s wasm-opt', () => {
   const pkg = JSON.parse(read('package.json'));
   const deps = { ...pkg.dependencies, ...pkg.devDependencies };
@@ -69,7 +80,7 @@ test('npm dependencies download no browser and bring npm\'s wasm-opt', () => {
   const lock = JSON.parse(read('package-lock.json'));
   for (const [path, entry] of Object.entries(lock.packages ?? {})) {
     if (entry.resolved) assert.match(entry.resolved, /^https:\/\/registry\.npmjs\.org\//, `${path} resolves outside the npm registry`);
-    assert.ok(!entry.hasInstallScript || path.endsWith('node_modules/binaryen'), `${path} runs an install script`);
+    assert.ok(!entry.hasInstallScript || INSTALL_SCRIPTS_ALLOWED.some((name) => path.endsWith(`node_modules/${name}`)), `${path} runs an install script`);
   }
   for (const script of ['start', 'test', 'build']) assert.ok(pkg.scripts?.[script], `npm run ${script} is missing`);
 });
