@@ -3,7 +3,8 @@
 #
 # Usage: scripts/build.sh [dist|page]
 #   dist (default, `npm run build`): the wasm into www/pkg, then a self-contained static folder
-#        dist/ (index.html, www/ with pkg/) that any static web host can serve as it is.
+#        dist/ (index.html, www/ with pkg/) that any static web host can serve as it is, and
+#        dist/vibromotor.html, the whole page in one file that works opened from disk.
 #   page: only the wasm into www/pkg, for serving the repository root (`npm start`).
 # wasm-opt is npm's binaryen from node_modules/.bin (never Debian's; see TOOLCHAIN.md).
 set -euo pipefail
@@ -39,4 +40,6 @@ for ref in $(grep -oE '(src|href)="[^"#?]+' index.html | sed -E 's/^(src|href)="
   fi
 done
 [ "$missing" = 0 ] || die "dist/ is incomplete"
+# The single file: page, modules, engine and worker inlined (esbuild from node_modules).
+node scripts/single-file.mjs --out dist/vibromotor.html
 say "dist/ is ready ($(du -sh dist | cut -f1)): copy it to any static host, or: node scripts/serve.mjs --dir dist"

@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # `npm test`: everything that must pass, non-interactively, in this order:
-#   setup → cargo fmt --check → source invariants (node --test tests/invariants.test.mjs) → clippy (native, all targets; and the wasm32 library) →
+#   setup → cargo fmt --check → source invariants (node --test tests/invariants.test.mjs) → the
+#   page's unit tests (node --test tests/unit/: state, edits, engine adapter, pool, experiments) →
+#   clippy (native, all targets; and the wasm32 library) →
 #   native cargo test → wasm-pack test --node and --headless --chrome → release build of dist/ →
 #   Playwright end-to-end tests in headless Chromium against dist/ served over HTTP.
 # Each stage's output is also kept in test-results/logs/<stage>.log. The run ends with every
 # runner's own summary lines and one total line.
 #
-# Usage: scripts/test.sh [stage ...]   (default: all; stages: setup fmt invariants clippy cargo
-#                                       wasm-node wasm-chrome build e2e)
+# Usage: scripts/test.sh [stage ...]   (default: all; stages: setup fmt invariants unit clippy
+#                                       cargo wasm-node wasm-chrome build e2e)
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 
-ALL=(setup fmt invariants clippy cargo wasm-node wasm-chrome build e2e)
+ALL=(setup fmt invariants unit clippy cargo wasm-node wasm-chrome build e2e)
 if [ $# -gt 0 ]; then STAGES=("$@"); else STAGES=("${ALL[@]}"); fi
 for s in "${STAGES[@]}"; do
   [[ " ${ALL[*]} " == *" $s "* ]] || die "unknown stage '$s' (stages: ${ALL[*]})"
@@ -25,6 +27,8 @@ SUMMARY=()
 run_setup() { bash scripts/setup.sh test; }
 run_fmt() { cargo fmt --all -- --check; }
 run_invariants() { node --test --test-reporter=spec tests/invariants.test.mjs; }
+# The page's DOM-free modules, with stand-ins for the engine and the workers: no build needed.
+run_unit() { node --test --test-reporter=spec tests/unit/; }
 run_clippy() {
   cargo clippy --all-targets -- -D warnings
   # The bindings and charts compile only for wasm32, so the native pass above never sees them.
@@ -83,12 +87,13 @@ for stage in cargo wasm-node wasm-chrome; do
   done < <(sed -nE 's/.*test result: [a-zA-Z]+\. ([0-9]+) passed; ([0-9]+) failed; ([0-9]+) ignored.*/\1 \2 \3/p' "$LOGS/$stage.log")
   grep -E 'test result:' "$LOGS/$stage.log" | sed "s/^/$stage: /"
 done
-if [[ " ${STAGES[*]} " == *" invariants "* ]]; then
-  p=$(sed -nE 's/^(ℹ|#) pass ([0-9]+)$/\2/p' "$LOGS/invariants.log" | tail -1)
-  f=$(sed -nE 's/^(ℹ|#) fail ([0-9]+)$/\2/p' "$LOGS/invariants.log" | tail -1)
+for stage in invariants unit; do
+  [[ " ${STAGES[*]} " == *" $stage "* ]] || continue
+  p=$(sed -nE 's/^(ℹ|#) pass ([0-9]+)$/\2/p' "$LOGS/$stage.log" | tail -1)
+  f=$(sed -nE 's/^(ℹ|#) fail ([0-9]+)$/\2/p' "$LOGS/$stage.log" | tail -1)
   passed=$((passed + ${p:-0})) failed=$((failed + ${f:-0}))
-  echo "invariants: ${p:-0} passed, ${f:-0} failed"
-fi
+  echo "$stage: ${p:-0} passed, ${f:-0} failed"
+done
 if [[ " ${STAGES[*]} " == *" e2e "* ]] && [ -f test-results/e2e.json ]; then
   read -r p f s < <(node -e '
     const r = JSON.parse(require("fs").readFileSync("test-results/e2e.json", "utf8")).stats;

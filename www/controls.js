@@ -68,11 +68,12 @@ export function fieldText(v) {
 
 /**
  * Builds the panel inside `root`. `extras[group]` are nodes appended to that group's fieldset
- * (checkboxes and selects the caller owns). `onEdit(name, value, raw)` receives a slider's
- * value or a field's parsed number (null when it is not a number) with the text typed;
+ * (checkboxes and selects the caller owns). The hooks receive the edits (see edit.js):
+ * `onSet(name, value)` a slider's value, `onType(name, text)` a field's text as it changes,
+ * `onCommit(name)` Enter, `onLeave(name)` the field losing the focus, `onEscape(name)`, and
  * `onReset(name)` a reset button's press.
  */
-export function buildControls(root, defaults, { onEdit, onReset, extras = {} }) {
+export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave, onEscape, onReset, extras = {} }) {
   const rows = new Map();
   for (const [group, legend] of GROUPS) {
     const fs = el('fieldset', { class: 'group', id: `group-${group}` }, el('legend', { text: legend }));
@@ -113,12 +114,18 @@ export function buildControls(root, defaults, { onEdit, onReset, extras = {} }) 
         el('span', { class: 'meaning', text: c.label }),
       );
       const row = el('div', { class: 'ctl', id: `ctl-${c.name}` }, label, el('div', { class: 'inputs' }, slider, field, reset), msg);
-      slider.addEventListener('input', () => onEdit(c.name, fromPosition(c, Number(slider.value)), null));
-      field.addEventListener('input', () => onEdit(c.name, parseNumber(field.value), field.value));
-      // Enter in a field applies it like any edit; Escape restores the value in effect.
+      slider.addEventListener('input', () => onSet(c.name, fromPosition(c, Number(slider.value))));
+      field.addEventListener('input', () => onType(c.name, field.value));
+      // Enter applies the text now; Escape restores the value from before the typing.
       field.addEventListener('keydown', (ev) => {
-        if (ev.key === 'Escape') onEdit(c.name, undefined, null);
+        if (ev.key === 'Enter') onCommit(c.name);
+        else if (ev.key === 'Escape') {
+          // The field's Escape is the field's: it does not also leave the presentation mode.
+          ev.stopPropagation();
+          onEscape(c.name);
+        }
       });
+      field.addEventListener('blur', () => onLeave(c.name));
       reset.addEventListener('click', () => onReset(c.name));
       rows.set(c.name, { c, slider, field, msg, row });
       fs.append(row);
@@ -137,13 +144,26 @@ export function buildControls(root, defaults, { onEdit, onReset, extras = {} }) 
       r.slider.setAttribute('aria-valuetext', `${r.c.sym} = ${v}`);
       if (!keepField) r.field.value = fieldText(v);
     },
-    /** Shows an inline message for a control (empty to clear). */
+    /**
+     * Shows an inline message for a control (empty to clear). The region is a live one, and a
+     * write of the same words would be announced again: only a change of words is written.
+     */
     message(name, text) {
       const r = rows.get(name);
-      if (!r) return;
+      if (!r || r.msg.textContent === text) return;
       r.msg.textContent = text;
-      r.row.classList.toggle('invalid', Boolean(text));
-      r.field.setAttribute('aria-invalid', text ? 'true' : 'false');
+      r.row.classList.toggle('has-msg', Boolean(text));
+    },
+    /** Marks the field's text as refused (not in effect), or clears the mark. */
+    refused(name, on) {
+      const r = rows.get(name);
+      if (!r) return;
+      r.row.classList.toggle('invalid', on);
+      r.field.setAttribute('aria-invalid', on ? 'true' : 'false');
+    },
+    /** The text in a control's field. */
+    text(name) {
+      return rows.get(name)?.field.value ?? '';
     },
     /** Enables or disables a control's slider and field. */
     enable(name, on) {

@@ -3,6 +3,7 @@
  * the worker pool: a coarse grid first so something shows at once, then the refined grid.
  */
 import { SweepPool, FIELDS } from './sweep-pool.js';
+import { MAIN_THREAD_STEPS } from './defs.js';
 
 /** `points` values of ω from `min` to `max`, evenly spaced on a log or a linear scale. */
 export function omegaGrid(min, max, points, log) {
@@ -15,10 +16,12 @@ export function omegaGrid(min, max, points, log) {
 }
 
 /**
- * A stand-in for the pool when Web Workers cannot start: the same interface, computing small
- * chunks on the main thread between frames so the page stays responsive.
+ * A stand-in for the pool when Web Workers cannot start: the same interface, computing one ω
+ * at a time on the main thread between tasks, each call under the main thread's step budget
+ * (MAIN_THREAD_STEPS, some 50 ms), so the page never freezes for long; a point over it fails
+ * the sweep with the engine's message, as a worker's over its own budget does.
  */
-class MainThreadPool {
+export class MainThreadPool {
   constructor(sweepPacked) {
     this.sweepPacked = sweepPacked;
     this.ready = Promise.resolve();
@@ -29,6 +32,7 @@ class MainThreadPool {
     const n = omegas.length;
     const result = {};
     for (const f of FIELDS) result[f] = new Float64Array(n);
+    const sliced = { ...settings, max_steps: Math.min(settings.max_steps ?? Infinity, MAIN_THREAD_STEPS) };
     const promise = new Promise((resolve, reject) => {
       let i = 0;
       const step = () => {
@@ -39,11 +43,9 @@ class MainThreadPool {
           return;
         }
         try {
-          const chunk = omegas.slice(i, i + 4);
-          const data = this.sweepPacked(params, settings, chunk);
-          const m = chunk.length;
-          FIELDS.forEach((f, b) => result[f].set(data.subarray(b * m, (b + 1) * m), i));
-          i += m;
+          const data = this.sweepPacked(params, sliced, omegas.slice(i, i + 1));
+          FIELDS.forEach((f, b) => (result[f][i] = data[b]));
+          i += 1;
           onProgress?.(i, n);
         } catch (err) {
           reject(err instanceof Error ? err : new Error(String(err)));
@@ -75,7 +77,7 @@ export class Curves {
    *                        onNotice(message); `sweepPacked` is the engine's function for the
    *                        main-thread fallback.
    */
-  constructor({ onResult, onState, onError, onNotice, sweepPacked }) {
+  constructor({ onResult, onState, onError, onNotice, sweepPacked, pool = {} }) {
     this.hooks = { onResult, onState, onError };
     this.generation = 0;
     this.jobs = [];
@@ -83,16 +85,25 @@ export class Curves {
     this.waiting = null; // the newest request, not started yet
     this.coarseRunning = false;
     this.fallback = new MainThreadPool(sweepPacked);
+    const toPage = (why) => {
+      onNotice(`The curves are computed on the page instead of in Web Workers (${why}): more slowly, and only where each point takes under ${MAIN_THREAD_STEPS.toLocaleString('en')} steps.`);
+      this.pool = this.fallback;
+    };
     try {
-      this.pool = new SweepPool({});
-      this.ready = this.pool.ready.catch((err) => {
-        onNotice(`Web Workers could not start (${err.message}); the curves are computed on the page instead, more slowly.`);
-        this.pool = this.fallback;
-      });
+      // When the pool loses every worker, the sweep running fails with the reason (onError);
+      // the next one is computed on the page.
+      this.pool = new SweepPool({ ...pool, onBroken: (err) => toPage(err.message) });
+      this.ready = this.pool.ready.catch((err) => toPage(`Web Workers could not start: ${err.message}`));
     } catch (err) {
       this.pool = this.fallback;
       this.ready = Promise.resolve();
+      onNotice(`The curves are computed on the page (Web Workers are not available here: ${err.message}).`);
     }
+  }
+
+  /** Where the curves are computed: 'workers' or 'page'. */
+  get where() {
+    return this.pool === this.fallback ? 'page' : 'workers';
   }
 
   /** Cancels whatever is running; a request waiting for it is dropped too. */

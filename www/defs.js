@@ -72,6 +72,15 @@ export const MAIN_THREAD_STEPS = 5_000_000;
  */
 export const AUTO_HISTORY_STEPS = 60_000;
 
+/**
+ * The most samples a time history is drawn from: two per device pixel of a 4K-wide window over
+ * the last period of a long run is well under it, and it bounds what one edit or link costs.
+ */
+export const MAX_HISTORY_SAMPLES = 200_000;
+
+/** The history windows the page offers (the select's values): the whole run or the last N periods. */
+export const WINDOWS = ['all', '5', '2', '1'];
+
 /** Points of the coarse curves shown while the refined ones compute. */
 export const COARSE_POINTS = 24;
 

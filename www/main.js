@@ -1,23 +1,31 @@
 /**
- * The page: wires the controls to the engine's Simulator handle, owns the render loop
+ * The page: wires the controls to the engine (engine.js), owns the render loop
  * (requestAnimationFrame, on demand), and hands canvases to Rust for drawing. Every number
  * shown comes from the engine; this file only decides what to ask for and where to put it.
  *
- * Flow of an edit: a control reports a value → `attempt` pushes the candidate state into the
- * Simulator and runs it (history and characteristics at the current ω) → on success the
- * state is kept and the charts are marked for redraw in the next frame; on a refusal the
- * previous state is pushed back and the engine's message is shown at the field.
+ * Flow of an edit: a control reports a value → edit.js decides when it applies (a slider at
+ * once, typing at a pause or on commit) → `attempt` runs the candidate state in the engine →
+ * on success the state is kept and the charts are marked for redraw in the next frame; on a
+ * refusal the previous state is run again and the engine's message is shown at the field.
+ *
+ * boot.js loads this module and calls `start()`; a failure to start is thrown to it, and it
+ * shows the message.
  */
 import init, * as wasm from './pkg/vibromotor.js';
 import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, control } from './defs.js';
-import { defaultState, paramsOf, settingsOf, encodeHash, linkState, linkStateByParts, pageCheck } from './state.js';
+import { settingsOf, paramsOf, encodeHash, linkState, linkStateByParts, pageCheck } from './state.js';
+import { Engine, isTrap } from './engine.js';
+import { Edits } from './edit.js';
+import { compileEngine, workerOptions } from './assets.js';
 import { buildControls, el } from './controls.js';
 import { Curves } from './curves.js';
 import { Schematic } from './schematic.js';
 import { HistoryCursors } from './cursors.js';
 import { addPngButtons } from './export.js';
-import { fit, wireAnimation, wireExports, wireShare, HashWriter } from './wiring.js';
+import { fit, wireAnimation, wireExports, wireShare, watchPixelRatio, HashWriter } from './wiring.js';
 import { showReadouts, showWarnings, showLinkNotice, modelNames, fmt, SweepStatus } from './readouts.js';
+import { Presentation } from './presentation.js';
+import { wireGuide } from './guide.js';
 
 const $ = (id) => document.getElementById(id);
 const HISTORY_IDS = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w'];
@@ -30,39 +38,37 @@ const HASH_INTERVAL = 250;
 const DEFER_LIMIT = 100;
 /** A running sweep's progress bar and text are updated at most this often (ms). */
 const PROGRESS_INTERVAL = 100;
+/** A failed drawing is tried again after this long (ms), doubled each time, this many times. */
+const DRAW_RETRY_MS = 250;
+const DRAW_RETRIES = 5;
 
-/**
- * The text of anything thrown: the engine throws Errors with its message; a panic in Rust
- * arrives as an opaque trap, whose real message the engine keeps for `last_panic()`.
- */
-const messageOf = (e) => {
-  const panic = e instanceof WebAssembly.RuntimeError ? wasm.last_panic?.() : undefined;
-  if (panic) return `internal error in the engine: ${panic}`;
-  return typeof e === 'string' ? e : e?.message ?? String(e);
-};
+/** Where a page being left keeps its state for its own reload (see the pagehide handler). */
+const RELOAD_KEY = 'vibromotor:reload';
 
-/** Shows a message that replaces the page when the engine cannot even load. */
-function fatal(text) {
-  const box = $('fatal');
-  box.hidden = false;
-  box.textContent = text;
+/** The state a reloaded page left in the session's storage, if this load is that reload. */
+function reloadedHash() {
+  try {
+    const saved = sessionStorage.getItem(RELOAD_KEY);
+    sessionStorage.removeItem(RELOAD_KEY);
+    return performance.getEntriesByType('navigation')[0]?.type === 'reload' ? saved : null;
+  } catch {
+    return null;
+  }
 }
 
-async function main() {
-  try {
-    await init();
-  } catch (e) {
-    fatal(`The simulator could not start: ${messageOf(e)}. Serve the page over HTTP (e.g. python3 -m http.server) after building www/pkg.`);
-    return;
-  }
-  const sim = new wasm.Simulator();
-  const defaults = defaultState(sim.params(), sim.settings(), sim.omega());
+export async function start() {
+  const module = await compileEngine();
+  await init({ module_or_path: module });
+  const engine = new Engine(wasm, { onTrap: (message) => (trapNotice = `The engine hit an internal error (${message}) and was restarted with the values in effect.`) });
+  const defaults = engine.defaults;
   let state = { ...defaults };
-  let result = null; // { summary, chars, overlayChars }
+  let result = null; // { summary, chars, overlayChars, periods }
   let curves = null;
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
   let poolNotice = null; // why the curves are computed on the page, if they are
+  let trapNotice = null; // the latest trap of the engine, shown with the warnings
+  let drawFailure = null; // { attempts, text, hold } while drawing fails; hold: no frame of its own
   let sliding = false; // the edit being handled is a range slider's input (a drag)
   // What the next frame redraws. The time histories and read-outs come first; the phase
   // portrait, the schematic's data, the curves and the warnings follow in the frame after, so
@@ -86,67 +92,12 @@ async function main() {
       },
     },
   );
+  const redrawAll = () => {
+    for (const k of ['history', 'phase', 'readouts', 'curves', 'warnings']) dirty[k] = true;
+  };
 
-  /**
-   * The periods of the time history: the state's N, or when automatic the default N, fewer
-   * where that would take over AUTO_HISTORY_STEPS steps, but at least the periods to the
-   * steady state plus one (see defs.js).
-   */
-  function historyPeriods(s, chars) {
-    if (!s.periodsAuto) return s.periods;
-    const most = control('periods').def;
-    const affordable = Math.max(1, Math.floor(AUTO_HISTORY_STEPS / Math.max(1, chars.steps_per_period)));
-    const steady = chars.converged ? Math.min(most, chars.periods + 1) : most;
-    return Math.min(most, Math.max(affordable, steady));
-  }
-
-  /** Pushes a state's inputs into the simulator; throws the engine's Error if one is bad. */
-  function pushInputs(s) {
-    sim.set_params(paramsOf(s));
-    sim.set_settings(settingsOf(s));
-    sim.set_omega(s.omega);
-    sim.set_overlay(s.model === 'both');
-  }
-
-  /** Pushes a state into the simulator and runs it; throws the engine's Error on refusal. */
-  function run(s) {
-    pushInputs(s);
-    const chars = sim.characteristics();
-    const periods = historyPeriods(s, chars);
-    const period = (2 * Math.PI) / s.omega;
-    const width = $('chart-u1').width || 1000;
-    const shown = s.window === 'all' ? periods : Math.min(periods, Number(s.window));
-    const samples = Math.min(200000, Math.max(500, Math.ceil((2 * width * periods) / shown)));
-    const summary = sim.run_history(periods * period, samples);
-    return { summary, chars, overlayChars: sim.overlay_characteristics(), periods };
-  }
-
-  /**
-   * A refusal of state `s` in the page's words: the engine's message, except that a step
-   * budget's advice names what the page lets one change (with the automatic time step "use a
-   * larger time step" is no advice: the chatter bound sets it).
-   */
-  function refusalOf(e, s) {
-    if (e?.name !== 'StepBudget') return messageOf(e);
-    const steps = (x) => Math.round(x).toLocaleString('en');
-    const advice = s.dtAuto
-      ? 'the automatic time step stays under the chatter bound 2μ/(λ(1+μ)), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'
-      : 'a larger time step needs fewer';
-    const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
-    return `this needs about ${steps(e.needed)} integration steps, over the page's budget of ${steps(e.budget)}: ${advice}${periods}`;
-  }
-
-  /** Validates one field of a candidate without running it; returns an error text or null. */
-  function check(name, s) {
-    const own = pageCheck(name, s[name], s);
-    if (own) return own;
-    try {
-      pushInputs(s);
-      return null;
-    } catch (e) {
-      return messageOf(e);
-    }
-  }
+  /** Runs a state in the engine, sampled for the width the histories are drawn at. */
+  const run = (s) => engine.run(s, $('chart-u1').width || 1000);
 
   /**
    * Tries a candidate state; returns null when it took effect, else the refusal's message
@@ -164,11 +115,13 @@ async function main() {
       } catch {
         // The state in effect was accepted before; should it fail now, the old charts stay.
       }
-      return refusalOf(e, next);
+      if (isTrap(e)) redrawAll();
+      return engine.refusalOf(e, next);
     }
     state = next.periods === r.periods ? next : { ...next, periods: r.periods };
     result = r;
-    for (const k of ['history', 'phase', 'readouts', 'curves', 'warnings', 'hash']) dirty[k] = true;
+    redrawAll();
+    dirty.hash = true;
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
     refreshPanel();
     return null;
@@ -187,79 +140,13 @@ async function main() {
   let editWork = null; // { start, ms } of the edits since the last history redraw
   let frameStart = 0;
   let measures = 0;
-
-  /** A control's edit: a parsed number, null for text that is not one, undefined for Escape. */
-  function onEdit(name, value, raw) {
+  /** Runs an edit's handler, timing it for the measure above. */
+  const timed = (f) => (...args) => {
     const t0 = performance.now();
-    applyEdit(name, value, raw);
+    f(...args);
     editWork ??= { start: t0, ms: 0 };
     editWork.ms += performance.now() - t0;
-  }
-
-  // A typed value takes effect keystroke by keystroke, so `typedFrom` keeps the state from
-  // before the field's typing began: a text refused or unreadable falls back to it, and so does
-  // Escape. Else the prefix typed so far would stay in effect ("1e9", over the step budget,
-  // would leave λ = 1; "-0.1" for h₁ would leave h₁ = 0).
-  let typedFrom = null; // { name, state }
-  // The typing ends when the field is left or Entered (no change event fires when its text is
-  // back to what it was), and whenever the state changes by other means.
-  document.addEventListener('change', () => (typedFrom = null));
-  document.addEventListener('focusout', () => (typedFrom = null));
-
-  /** The fields an edit of `name` changes: h₂ follows h₁ (and back) under "same friction". */
-  const fieldsOf = (name) => (state.sameH && (name === 'h1' || name === 'h2') ? [name, name === 'h1' ? 'h2' : 'h1'] : [name]);
-
-  /** Puts `value` into `name` (and its twin); null when it took effect, else why not. */
-  function tryValue(name, value) {
-    const next = { ...state };
-    for (const n of fieldsOf(name)) next[n] = value;
-    // A number of periods typed or slid is the user's choice, no longer the automatic one.
-    if (name === 'periods') next.periodsAuto = false;
-    return pageCheck(name, value, next) ?? attempt(next, fieldsOf(name));
-  }
-
-  /** Back to the state before this field's typing, if the typing changed it. */
-  function untype(name) {
-    if (typedFrom?.name !== name) return;
-    const back = { ...state };
-    if (name === 'periods') back.periodsAuto = typedFrom.state.periodsAuto;
-    for (const n of fieldsOf(name)) back[n] = typedFrom.state[n];
-    if (fieldsOf(name).some((n) => back[n] !== state[n]) || back.periodsAuto !== state.periodsAuto) attempt(back, fieldsOf(name));
-    for (const n of fieldsOf(name)) panel.show(n, state[n], { keepField: n === name });
-  }
-
-  function applyEdit(name, value, raw) {
-    if (value === undefined) {
-      // Escape.
-      untype(name);
-      typedFrom = null;
-      panel.show(name, state[name]);
-      panel.message(name, '');
-      return;
-    }
-    if (raw === null) typedFrom = null; // a slider, a reset
-    else if (typedFrom?.name !== name) typedFrom = { name, state };
-    const err = value === null ? `“${raw}” is not a number` : tryValue(name, value);
-    if (err) {
-      untype(name);
-      panel.message(name, `${labelOf(name)}: ${err}. Still using ${state[name]}.`);
-      panel.show(name, state[name], { keepField: raw !== null });
-      return;
-    }
-    for (const n of fieldsOf(name)) {
-      panel.message(n, '');
-      panel.show(n, state[n], { keepField: n === name && raw !== null });
-    }
-  }
-
-  /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
-  function applyState(next, changed) {
-    typedFrom = null;
-    const err = attempt(next, changed);
-    refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
-    dirty.warnings = true;
-    syncAll();
-  }
+  };
 
   // The control panel, with the page's own checkboxes and selects in their groups.
   const sameH = el('input', { type: 'checkbox', id: 'param-same-h' });
@@ -272,9 +159,14 @@ async function main() {
     el('option', { value: 'located', text: 'located: steps split where du₁/dt − du₂/dt changes sign' }),
     el('option', { value: 'stepstart', text: 'step start: coupling fixed for each whole step' }),
   );
+  const edits = new Edits({ getState: () => state, attempt, view: null, labelOf });
   const panel = buildControls($('controls'), defaults, {
-    onEdit,
-    onReset: (name) => (name === 'periods' ? applyState({ ...state, periodsAuto: true }, ['periods']) : onEdit(name, defaults[name], null)),
+    onSet: timed((name, value) => edits.set(name, value)),
+    onType: (name, text) => edits.type(name, text),
+    onCommit: timed((name) => edits.commit(name)),
+    onLeave: (name) => edits.leave(name),
+    onEscape: (name) => edits.escape(name),
+    onReset: (name) => (name === 'periods' ? applyState({ ...state, periodsAuto: true }, ['periods']) : edits.set(name, defaults[name])),
     extras: {
       mass1: [el('label', { class: 'check' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
       numerics: [
@@ -285,6 +177,7 @@ async function main() {
       sweep: [el('label', { class: 'check' }, logX, ' logarithmic ω axis and spacing')],
     },
   });
+  edits.view = panel;
   sameH.addEventListener('change', () => {
     const next = { ...state, sameH: sameH.checked };
     if (sameH.checked) next.h2 = next.h1;
@@ -296,6 +189,16 @@ async function main() {
   rule.addEventListener('change', () => applyState({ ...state, rule: rule.value }, ['rule']));
   $('param-model').addEventListener('change', (e) => applyState({ ...state, model: e.target.value }, ['model']));
   $('param-window').addEventListener('change', (e) => applyState({ ...state, window: e.target.value }, ['window']));
+
+  /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
+  function applyState(next, changed) {
+    edits.end();
+    const err = attempt(next, changed);
+    refusal = err ? `That change was refused: ${err}. The previous values stay in effect.` : null;
+    dirty.warnings = true;
+    syncAll();
+    return err;
+  }
 
   /** Shows every value of the state in its control. */
   function syncAll() {
@@ -340,11 +243,13 @@ async function main() {
   $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(state), omega: 0.1 }, ['mu']));
   $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(state), omega: 3 }, ['mu']));
   wireShare(() => state);
+  const guide = wireGuide({ defaults, applyState, settings: engine.settings() });
 
   // The curves, computed by the worker pool.
   const sweepStatus = new SweepStatus({ progress: $('sweep-progress'), text: $('sweep-text'), boxes: [$('box-eta'), $('curves')] }, PROGRESS_INTERVAL);
   const curvesRunner = new Curves({
     sweepPacked: wasm.sweep_packed,
+    pool: { module, ...workerOptions() },
     onResult: (c) => {
       curves = c;
       dirty.curves = true;
@@ -388,25 +293,31 @@ async function main() {
     }, { patient: sliding });
   }
 
-  // Fixes offered by the warnings.
+  // Fixes offered by the warnings. The button goes with its warning, so the focus moves to
+  // the control the fix changed rather than fall back to the document.
+  const fix = (next, changed, focus) => () => {
+    applyState(next(), changed);
+    $(focus)?.focus();
+  };
   const fixes = {
-    dtAuto: () => applyState({ ...state, dtAuto: true }, ['dt']),
-    f2Load: () => applyState({ ...state, f2: -state.f2 }, ['f2']),
-    morePeriods: () => applyState({ ...state, 'max-periods': Math.min(1000000, state['max-periods'] * 4) }, ['max-periods']),
+    dtAuto: fix(() => ({ ...state, dtAuto: true }), ['dt'], 'param-dt-auto'),
+    f2Load: fix(() => ({ ...state, f2: -state.f2 }), ['f2'], 'param-f2'),
+    morePeriods: fix(() => ({ ...state, 'max-periods': Math.min(1000000, state['max-periods'] * 4) }), ['max-periods'], 'param-max-periods'),
   };
 
   // Restore the state from the URL hash: each field checked on its own, bad ones reported.
-  function restoreFromHash() {
-    typedFrom = null;
+  function restoreFromHash(text = location.hash) {
+    edits.end();
     refusal = null;
-    const link = linkState(location.hash, defaults, check);
+    const check = (name, s) => pageCheck(name, s[name], s) ?? engine.check(s);
+    const link = linkState(text, defaults, check);
     if (attempt(link.next, ['mu'])) {
       const runs = (s) => {
         try {
           run(s);
           return null;
         } catch (e) {
-          return refusalOf(e, s);
+          return engine.refusalOf(e, s);
         }
       };
       attempt(linkStateByParts(link, defaults, runs), ['mu']);
@@ -415,10 +326,11 @@ async function main() {
     dirty.warnings = true;
   }
 
-  // Canvases: fit to their boxes now and whenever the layout changes.
+  // Canvases: fit to their boxes now and whenever their size or the pixel ratio changes.
   const allCanvases = [...document.querySelectorAll('canvas')];
+  const presentation = new Presentation({ button: $('presentation'), onChange: () => refit() });
   const refit = () => {
-    if (allCanvases.map(fit).some(Boolean)) {
+    if (allCanvases.map((c) => fit(c, presentation.zoom)).some(Boolean)) {
       dirty.history = true;
       dirty.phase = true;
       dirty.curves = true;
@@ -428,14 +340,16 @@ async function main() {
   };
   const schematic = new Schematic($('schematic'));
   schematic.onChange = schedule;
-  allCanvases.forEach(fit);
-  new ResizeObserver(refit).observe(document.querySelector('main'));
+  allCanvases.forEach((c) => fit(c, presentation.zoom));
+  const resizes = new ResizeObserver(refit);
+  for (const c of allCanvases) resizes.observe(c);
+  watchPixelRatio(refit);
   addPngButtons(allCanvases); // each canvas in a positioned wrapper, which the cursors need
   const cursors = new HistoryCursors(HISTORY_IDS.map($));
 
   wireAnimation(schematic);
 
-  wireExports({ sim, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
+  wireExports({ sim: engine, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
 
   let curvesKey = null; // what the curves were last drawn from
   // The URL hash follows the state; during a drag it is rewritten at most every HASH_INTERVAL
@@ -446,6 +360,18 @@ async function main() {
     sliding = false;
     hash.flush();
     curvesRunner.settle();
+  });
+  // A reload keeps what was typed and not yet applied: the reload's address is fixed before
+  // the page hears of it, so the state, typing applied, is left in the session's storage for
+  // the reloaded page to read (restoreFromHash) instead of its address.
+  window.addEventListener('pagehide', () => {
+    edits.flush();
+    hash.flush();
+    try {
+      sessionStorage.setItem(RELOAD_KEY, encodeHash(state));
+    } catch {
+      // No storage (a private window's quota, a file:// page): the address's state is kept.
+    }
   });
 
   let deferredSince = null; // when the rest first waited for a frame without new histories
@@ -459,13 +385,15 @@ async function main() {
    */
   function draw({ all = false } = {}) {
     let answered = false;
+    let drew = false;
     if (dirty.history && result) {
       dirty.history = false;
       answered = true;
       const h = result.summary;
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
-      const [left, right] = sim.draw_history(...HISTORY_IDS.map($), from, h.t_end);
+      const [left, right] = engine.drawHistory(HISTORY_IDS.map($), from, h.t_end);
+      drew = true;
       cursors.drawn({ left, right, from, to: h.t_end });
       const how = state.periodsAuto ? ' (automatic N)' : '';
       if (editWork) {
@@ -494,8 +422,9 @@ async function main() {
     deferredSince = null;
     if (dirty.phase && result) {
       dirty.phase = false;
-      sim.draw_phase($('chart-phase'));
-      schematic.setData(sim.history_series(), { omega: state.omega, a: state.a, f2: state.f2 });
+      engine.drawPhase($('chart-phase'));
+      drew = true;
+      schematic.setData(engine.historySeries(), { omega: state.omega, a: state.a, f2: state.f2 });
     }
     if (dirty.curves && result) {
       dirty.curves = false;
@@ -505,20 +434,67 @@ async function main() {
       const key = JSON.stringify([state.omega, state.log, state.model, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta]);
       const size = Object.values(CURVE_IDS).map((id) => `${$(id).width}x${$(id).height}`).join();
       if (key !== curvesKey?.key || curves !== curvesKey?.curves || size !== curvesKey?.size) {
-        curvesKey = { key, curves, size };
+        curvesKey = null; // set again only once all four are drawn
         $('export-sweep-csv').disabled = !curves;
         const empty = new Float64Array(0);
         const cv = curves;
         for (const [kind, id] of Object.entries(CURVE_IDS)) {
-          sim.draw_curve($(id), kind, cv ? cv.omegas : empty, cv ? cv.primary[kind] : empty, cv?.overlay ? cv.overlay[kind] : empty, cv ? cv.log : state.log);
+          engine.drawCurve($(id), kind, cv ? cv.omegas : empty, cv ? cv.primary[kind] : empty, cv?.overlay ? cv.overlay[kind] : empty, cv ? cv.log : state.log);
         }
+        curvesKey = { key, curves, size };
+        drew = true;
       }
     }
     sweepStatus.show();
+    if (drawFailure && drew) {
+      // What was asked for was drawn, to the end: the failure is over.
+      drawFailure = null;
+      dirty.warnings = true;
+    }
     if (dirty.warnings && result) {
       dirty.warnings = false;
-      showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, fixes });
+      warn();
     }
+  }
+
+  function warn() {
+    const problems = [trapNotice, drawFailure && drawFailure.text].filter(Boolean);
+    showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, problems, fixes });
+  }
+
+  /**
+   * A drawing that threw: said in the warnings and tried again a few times, later each time
+   * (after a trap the engine has a new Simulator, which is given the state in effect first).
+   */
+  function drawFailed(e) {
+    const attempts = (drawFailure?.attempts ?? 0) + 1;
+    const gaveUp = attempts > DRAW_RETRIES;
+    const message = engine.messageOf(e);
+    const text = gaveUp
+      ? `Drawing the charts failed ${attempts} times (${message}); the numbers above are still the engine's. Reloading the page may help.`
+      : `Drawing the charts failed (${message}); trying again.`;
+    // Until the retry (or, having given up, until an edit asks for a frame) no frame follows,
+    // so a drawing that keeps failing does not fail sixty times a second.
+    drawFailure = { attempts, text, hold: true };
+    if (isTrap(e)) {
+      try {
+        result = run(state);
+      } catch {
+        // Drawn from the old results next time, if the state no longer runs.
+      }
+    }
+    try {
+      warn();
+    } catch {
+      // The warnings themselves could not be shown; the retry below still comes.
+    }
+    if (gaveUp) return;
+    setTimeout(() => {
+      if (drawFailure) drawFailure.hold = false;
+      curvesKey = null;
+      redrawAll();
+      schematic.dirty = true;
+    }, DRAW_RETRY_MS * 2 ** (attempts - 1));
   }
 
   function frame(now) {
@@ -526,29 +502,53 @@ async function main() {
     frameStart = performance.now();
     try {
       draw();
+      schematic.tick(now);
     } catch (e) {
-      fatal(`Drawing failed: ${messageOf(e)}`);
+      drawFailed(e);
     }
-    schematic.tick(now);
     cursors.place(schematic.t, schematic.playing);
     // (A playing schematic asks for its own frames: its tick marks it dirty, see onChange.)
-    if (Object.values(dirty).some(Boolean) || sweepStatus.pending) schedule();
+    if (!drawFailure?.hold && (Object.values(dirty).some(Boolean) || sweepStatus.pending)) schedule();
   }
 
-  window.vibromotor = { wasm, sim, get state() { return state; }, get curves() { return curves; }, defaults, applyState, schematic };
+  window.vibromotor = {
+    wasm,
+    engine,
+    get sim() {
+      return engine.sim;
+    },
+    get state() {
+      return state;
+    },
+    get curves() {
+      return curves;
+    },
+    get pool() {
+      return curvesRunner.pool;
+    },
+    get curvesWhere() {
+      return curvesRunner.where;
+    },
+    defaults,
+    applyState,
+    schematic,
+    presentation,
+    guide,
+  };
 
-  if (location.hash.length > 1) restoreFromHash();
+  const reloaded = reloadedHash();
+  if (reloaded) restoreFromHash(reloaded);
+  else if (location.hash.length > 1) restoreFromHash();
   // A link pasted into the address bar of this open page, or Back to an earlier hash, is
   // followed too (the page's own rewrites use replaceState, which fires no hashchange).
   window.addEventListener('hashchange', () => {
     restoreFromHash();
     syncAll();
   });
-  if (!result) attempt({ ...state }, ['mu']);
+  const refused = result ? null : attempt({ ...state }, ['mu']);
+  if (!result) throw new Error(`the engine refused the paper's own values: ${refused}`);
   syncAll();
   draw({ all: true });
   document.body.dataset.ready = '1';
   schedule();
 }
-
-main();

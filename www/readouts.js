@@ -72,7 +72,7 @@ function unsteady(r) {
  * Rebuilds the warnings region. Each warning says what is wrong, why it matters, and offers
  * the fix as a button (`fix-dt-auto`, `fix-more-periods`, `fix-f2-load`).
  */
-export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, fixes }) {
+export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, problems = [], fixes }) {
   const items = [];
   const c = result.chars;
   const button = (id, text, action) => el('button', { type: 'button', id, class: 'fix', text, onclick: action });
@@ -120,6 +120,7 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   if (sweepError) items.push([`The curves could not be computed: ${sweepError}`]);
   if (refusal) items.push([refusal]);
   if (poolNotice) items.push([poolNotice]);
+  for (const problem of problems) items.push([problem]);
   // The region is aria-live: rebuilding it with the same words on every slider step would
   // make a screen reader repeat them, so it changes only when the words (buttons' too) do.
   const key = items.map(([text, fix]) => `${text} ${fix?.textContent ?? ''}`).join('\n');
@@ -131,13 +132,21 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   container.hidden = items.length === 0;
 }
 
+/** Entries of a link's notice listed one by one; the rest are counted. */
+const NOTICE_ITEMS = 12;
+
+/** A link's text as quoted in its notice: a long one is cut, it is only there to be recognised. */
+const quoted = (raw) => (raw.length > 60 ? `${raw.slice(0, 57)}…` : raw);
+
 /** Lists the values of a link that could not be used (`bad`: name, raw, reason), or hides. */
 export function showLinkNotice(notice, bad, labelOf) {
   notice.hidden = bad.length === 0;
   if (!bad.length) return;
+  const items = bad.slice(0, NOTICE_ITEMS).map((b) => el('li', { text: `${quoted(labelOf(b.name))} = “${quoted(b.raw)}”: ${b.reason}` }));
+  if (bad.length > NOTICE_ITEMS) items.push(el('li', { text: `and ${bad.length - NOTICE_ITEMS} more` }));
   notice.replaceChildren(
     el('strong', { text: 'Some values in the link could not be used; the defaults stand in for them: ' }),
-    el('ul', {}, ...bad.map((b) => el('li', { text: `${labelOf(b.name)} = “${b.raw}”: ${b.reason}` }))),
+    el('ul', {}, ...items),
     el('button', { type: 'button', id: 'url-notice-close', text: 'Dismiss', onclick: () => (notice.hidden = true) }),
   );
 }

@@ -8,10 +8,14 @@
  * instead, at the same scale as the oscillation of mass 1.
  */
 
-const GREEN = '#2f9e55';
-const GREY = '#8a8a8a';
+// Text colours at 4.5:1 or more on white; the engaged link is drawn in the same green.
+const GREEN = '#1f7a3e';
+const GREY = '#5f6368';
 const INK = '#1e1e1e';
 const BLUE = '#1f61b4';
+
+/** How long each still picture of a reduced-motion playback stays (ms). */
+const SLIDE_MS = 400;
 
 /** Index of the last sample at or before t (binary search in the sorted times). */
 function sampleAt(t, times) {
@@ -102,6 +106,10 @@ export class Schematic {
     this.speed = 0.5; // excitation periods per second of real time
     this.last = null;
     this._dirty = false;
+    // With "reduce motion" asked for, a playback shows still pictures a few times a second,
+    // not a moving one, and stops at the end instead of looping.
+    this.motion = typeof matchMedia === 'function' ? matchMedia('(prefers-reduced-motion: reduce)') : null;
+    this.slideTimer = null;
     /** Called when the schematic needs an animation frame: the page draws only on demand. */
     this.onChange = null;
   }
@@ -154,17 +162,34 @@ export class Schematic {
     this.dirty = true;
   }
 
+  /** Whether the user asked for reduced motion. */
+  get reduced() {
+    return Boolean(this.motion?.matches);
+  }
+
   /** Called every animation frame with the frame's timestamp (ms). */
   tick(now) {
     if (this.playing && this.data) {
-      if (this.last !== null) {
+      if (this.last === null) {
+        this.last = now;
+        this.dirty = true;
+      } else if (this.reduced && now - this.last < SLIDE_MS) {
+        // The next still picture, when it is due: no frames in between.
+        this.slideTimer ??= setTimeout(() => {
+          this.slideTimer = null;
+          this.onChange?.();
+        }, SLIDE_MS - (now - this.last));
+      } else {
         const period = (2 * Math.PI) / this.data.omega;
         this.t += ((now - this.last) / 1000) * this.speed * period;
-        // The replay loops, so a lecture demo can run unattended.
-        if (this.t > this.data.tEnd) this.t = 0;
+        this.last = now;
+        if (this.t > this.data.tEnd) {
+          // The replay loops, so a lecture demo can run unattended; reduced, it ends.
+          this.t = this.reduced ? this.data.tEnd : 0;
+          if (this.reduced) this.playing = false;
+        }
+        this.dirty = true;
       }
-      this.last = now;
-      this.dirty = true;
     }
     if (this.dirty) {
       this.dirty = false;

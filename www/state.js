@@ -5,7 +5,7 @@
  * The state holds only values the engine has accepted (the last good ones); a rejected edit
  * never reaches it, which is what keeps bad input from taking effect.
  */
-import { CONTROLS, FLAGS, MAIN_THREAD_STEPS } from './defs.js';
+import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS } from './defs.js';
 
 /** The default state: the engine's parameters and settings, ω = 0.1, and the page's own. */
 export function defaultState(engineParams, engineSettings, engineOmega) {
@@ -66,29 +66,55 @@ export function encodeHash(s) {
 }
 
 /**
- * Reads a hash into { values, bad }: `values` holds each well-formed field, `bad` lists the
- * fields that are not (name, raw text, reason). Unknown keys are reported too, so a mistyped
- * link does not fail silently. Range checks are the engine's, done by the caller.
+ * The longest hash read (characters): the page's own links are under 400, so a longer one is no
+ * link of this page, and reading it whole (a pasted megabyte) would only cost time.
+ */
+export const MAX_HASH_LENGTH = 4000;
+
+/** Link keys besides the controls' names. */
+const FLAG_FIELDS = ['model', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto'];
+
+/**
+ * Reads a hash into { values, texts, bad }: `values` holds each well-formed field, `bad` lists
+ * the fields that are not (name, raw text, reason). Unknown keys are reported too, so a
+ * mistyped link does not fail silently, and so is a key given twice (which one was meant is
+ * unknown, so neither is used). Range checks are the engine's, done by the caller.
  */
 export function decodeHash(hash) {
   const values = {};
   const texts = {}; // each value's text in the link, for messages
   const bad = [];
-  const q = new URLSearchParams(hash.replace(/^#/, ''));
+  const text = String(hash ?? '');
+  if (text.length > MAX_HASH_LENGTH) {
+    bad.push({ name: 'link', raw: `${text.length.toLocaleString('en')} characters`, reason: `longer than any link of this page (${MAX_HASH_LENGTH.toLocaleString('en')}); ignored` });
+    return { values, texts, bad };
+  }
+  const q = new URLSearchParams(text.replace(/^#/, ''));
+  const known = new Set([...CONTROLS.map((c) => c.name), ...FLAG_FIELDS]);
+  const twice = new Set();
+  for (const key of new Set(q.keys())) {
+    const all = q.getAll(key);
+    if (!known.has(key)) bad.push({ name: key, raw: all.join(', '), reason: 'unknown field, ignored' });
+    else if (all.length > 1) {
+      twice.add(key);
+      bad.push({ name: key, raw: all.join(', '), reason: `given ${all.length} times; none is used` });
+    }
+  }
+  const has = (key) => q.has(key) && !twice.has(key);
   const choice = (key, field, allowed) => {
-    if (!q.has(key)) return;
+    if (!has(key)) return;
     const raw = q.get(key);
     if (allowed.includes(raw)) values[field] = raw;
     else bad.push({ name: key, raw, reason: `expected one of ${allowed.join(', ')}` });
   };
   const bool = (key, field) => {
-    if (!q.has(key)) return;
+    if (!has(key)) return;
     const raw = q.get(key);
     if (raw === '1' || raw === '0') values[field] = raw === '1';
     else bad.push({ name: key, raw, reason: 'expected 1 or 0' });
   };
   for (const c of CONTROLS) {
-    if (!q.has(c.name)) continue;
+    if (!has(c.name)) continue;
     const raw = q.get(c.name);
     const x = parseNumber(raw);
     if (x === null) bad.push({ name: c.name, raw, reason: 'not a number' });
@@ -102,17 +128,15 @@ export function decodeHash(hash) {
   bool('log', 'log');
   bool('periods-auto', 'periodsAuto');
   // A link from before the automatic length names its N: that N is then the user's choice.
-  if (q.has('periods') && !q.has('periods-auto')) values.periodsAuto = false;
-  if (q.has('window')) {
+  if (has('periods') && !q.has('periods-auto')) values.periodsAuto = false;
+  // Only the windows the page offers: any other (window=1e-9 would ask for a history sampled
+  // a billion times over) is reported, not applied.
+  if (has('window')) {
     const raw = q.get('window');
     const k = parseNumber(raw);
-    if (raw === 'all') values.window = 'all';
-    else if (k !== null && k > 0) values.window = String(k);
-    else bad.push({ name: 'window', raw, reason: "expected 'all' or a number of periods" });
-  }
-  const known = new Set([...CONTROLS.map((c) => c.name), 'model', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto']);
-  for (const key of q.keys()) {
-    if (!known.has(key)) bad.push({ name: key, raw: q.get(key), reason: 'unknown field, ignored' });
+    if (WINDOWS.includes(raw)) values.window = raw;
+    else if (k !== null && WINDOWS.includes(String(k))) values.window = String(k);
+    else bad.push({ name: 'window', raw, reason: `expected ${WINDOWS.join(', ')} (periods shown)` });
   }
   return { values, texts, bad };
 }

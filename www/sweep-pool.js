@@ -2,7 +2,8 @@
  * A pool of Web Workers that computes sweeps of the characteristics over ω off the main thread.
  *
  *   import { SweepPool } from './sweep-pool.js';
- *   const pool = new SweepPool({ workers });           // default min(4, hardwareConcurrency)
+ *   const pool = new SweepPool({ workers, module });   // default min(4, hardwareConcurrency);
+ *                                                      //   module: the compiled engine, if at hand
  *   await pool.ready;
  *   const job = pool.run({ params, settings, omegas, onProgress(done, total) {} });
  *   const result = await job.promise;                   // or job.cancel()
@@ -19,6 +20,14 @@
  * chunks also make progress fine-grained and cancellation quick: a cancelled job's chunks that
  * a worker has not started are dropped, so at most the chunk in hand is wasted. With
  * `settings.warm_start` the chunks are runs of neighbouring ω instead (see `contiguous`).
+ *
+ * Failures: a worker that throws outside the engine, or falls silent for `stallMs` while it
+ * holds chunks (killed, crashed, out of memory: a dead worker sends no word), is terminated and
+ * replaced, and its chunks are handed to the others; a chunk that has outlived MAX_ATTEMPTS
+ * workers fails its job. The engine's step budget bounds one call (it applies to a whole
+ * chunk), so a live worker answers well within `stallMs`. A replacement that cannot load is
+ * retried a few times; when no worker is left, every job fails with the reason and `onBroken`
+ * is told, so a sweep never waits for ever.
  */
 
 /** The fields of a result, in the order of the blocks the engine packs. */
@@ -46,6 +55,20 @@ const CHUNKS_PER_WORKER = 4;
 
 /** The most points in one chunk, so that a long sweep still reports progress often. */
 const MAX_CHUNK_POINTS = 8;
+
+/**
+ * How long a worker holding chunks may stay silent before it is taken for dead (ms): a chunk
+ * is one engine call under the step budget (5·10⁷ steps, about half a second), so even a
+ * loaded machine answers well within it.
+ */
+export const STALL_MS = 12_000;
+
+/** Workers a chunk may be handed to before its job fails: a chunk that kills every worker it
+ * lands on is not worth more. */
+const MAX_ATTEMPTS = 3;
+
+/** Replacement workers that may fail to load, per worker of the pool, before it gives up. */
+const RESPAWNS_PER_WORKER = 2;
 
 /** The error a cancelled job's promise rejects with. */
 function abortError() {
@@ -117,7 +140,8 @@ class Job {
     const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
     this.chunks = this.settings.warm_start ? contiguous(this.omegas, count) : interleave(n, count);
     this.next = 0;
-    // Chunks handed back by a worker that had to be replaced, handed out again first.
+    // Chunks handed back by a worker that had to be replaced ({ indices, attempts }), handed
+    // out again first.
     this.retry = [];
     this.done = 0;
     this.steps = 0;
@@ -136,9 +160,9 @@ class Job {
     return !this.settled && (this.retry.length > 0 || this.next < this.chunks.length);
   }
 
-  /** The next chunk's indices to hand out. */
+  /** The next chunk to hand out: { indices, attempts } (workers it was handed to before). */
   take() {
-    return this.retry.length > 0 ? this.retry.shift() : this.chunks[this.next++];
+    return this.retry.length > 0 ? this.retry.shift() : { indices: this.chunks[this.next++], attempts: 0 };
   }
 
   /** Copies one chunk's packed blocks to their places in the result arrays. */
@@ -170,11 +194,25 @@ class Job {
 
 /** A fixed set of module workers sharing a queue of sweep jobs, oldest job first. */
 export class SweepPool {
-  /** @param {{ workers?: number }} [options] */
-  constructor({ workers } = {}) {
+  /**
+   * @param {{ workers?: number, module?: WebAssembly.Module, workerUrl?: string | URL,
+   *           workerType?: 'module' | 'classic', stallMs?: number,
+   *           createWorker?: () => Worker, onBroken?: (err: Error) => void }} [options]
+   *   module: the compiled engine, sent to each worker (else each loads the .wasm itself);
+   *   workerUrl, workerType: the worker's script (the single-file page's comes from a Blob);
+   *   createWorker: makes a worker (tests hand in stand-ins).
+   */
+  constructor({ workers, module, workerUrl, workerType = 'module', stallMs = STALL_MS, createWorker, onBroken } = {}) {
     this.size = Math.max(1, Math.floor(workers ?? defaultWorkers()));
+    this.module = module;
+    this.stallMs = stallMs;
+    this.onBroken = onBroken;
+    this.createWorker = createWorker ?? (() => new Worker(workerUrl ?? new URL('./sweep-worker.js', import.meta.url), { type: workerType }));
+    this.respawnsLeft = this.size * RESPAWNS_PER_WORKER;
+    this.broken = null; // the Error that left the pool without workers, once it has
+    this.watchdog = null;
     this.jobs = [];
-    this.inflight = new Map(); // chunk id → { job, indices, slot }
+    this.inflight = new Map(); // chunk id → { job, indices, attempts, slot }
     this.nextId = 1;
     this.slots = [];
     const readies = [];
@@ -191,10 +229,12 @@ export class SweepPool {
 
   /** Starts one worker; its `loaded` promise settles when the engine is loaded or fails to. */
   spawn() {
-    const worker = new Worker(new URL('./sweep-worker.js', import.meta.url), { type: 'module' });
-    const slot = { worker, ready: false, busy: 0 };
+    const worker = this.createWorker();
+    const slot = { worker, ready: false, busy: 0, heard: 0, dead: false };
     slot.loaded = new Promise((resolve, reject) => {
       worker.onmessage = (event) => {
+        if (slot.dead) return;
+        slot.heard = performance.now();
         const msg = event.data;
         if (msg.type === 'ready') {
           slot.ready = true;
@@ -206,13 +246,18 @@ export class SweepPool {
           this.receive(slot, msg);
         }
       };
-      // A module that fails to load or parse reports here, not through a message.
+      // A module that fails to load or parse reports here, not through a message; so does an
+      // exception thrown outside the engine once loaded, after which the worker is not trusted.
       worker.onerror = (event) => {
-        event.preventDefault();
-        reject(new Error(`sweep worker failed: ${event.message || 'could not load sweep-worker.js'}`));
+        event.preventDefault?.();
+        const err = new Error(`sweep worker failed: ${event.message || 'could not load sweep-worker.js'}`);
+        if (slot.ready) this.lose(slot, err.message);
+        else reject(err);
       };
     });
     slot.loaded.catch(() => {});
+    // The compiled engine, or nothing: the worker then loads the .wasm beside its script.
+    worker.postMessage({ type: 'init', module: this.module });
     return slot;
   }
 
@@ -222,14 +267,81 @@ export class SweepPool {
    * their jobs, to be handed out first.
    */
   replace(slot) {
+    this.lose(slot, null);
+  }
+
+  /**
+   * Terminates `slot`'s worker and starts another in its place. Its chunks go back to their
+   * jobs; when `why` is given (the worker died, rather than trapped on its own chunk), each
+   * counts as an attempt, and a chunk out of attempts fails its job with `why`.
+   */
+  lose(slot, why) {
+    if (slot.dead) return;
+    slot.dead = true;
     slot.worker.terminate();
     for (const [id, entry] of this.inflight) {
       if (entry.slot !== slot) continue;
       this.inflight.delete(id);
-      if (!entry.job.settled) entry.job.retry.push(entry.indices);
+      const { job } = entry;
+      if (job.settled) continue;
+      const attempts = entry.attempts + (why ? 1 : 0);
+      if (attempts >= MAX_ATTEMPTS) {
+        job.finish(new Error(`${why}, on ${attempts} workers in turn, with the same points (ω = ${entry.indices.map((i) => job.omegas[i].toPrecision(3)).join(', ')})`));
+        this.forget(job);
+      } else {
+        job.retry.push({ indices: entry.indices, attempts });
+      }
     }
     const i = this.slots.indexOf(slot);
-    if (i >= 0) this.slots[i] = this.spawn();
+    if (i < 0) return;
+    const fresh = this.spawn();
+    this.slots[i] = fresh;
+    fresh.loaded.then(
+      () => this.pump(),
+      (err) => this.respawnFailed(fresh, err),
+    );
+  }
+
+  /** A replacement could not load: another is tried while the budget lasts, else the slot goes. */
+  respawnFailed(slot, err) {
+    const i = this.slots.indexOf(slot);
+    if (i < 0) return;
+    slot.dead = true;
+    slot.worker.terminate();
+    if (this.respawnsLeft-- > 0) {
+      const fresh = this.spawn();
+      this.slots[i] = fresh;
+      fresh.loaded.then(
+        () => this.pump(),
+        (e) => this.respawnFailed(fresh, e),
+      );
+      return;
+    }
+    this.slots.splice(i, 1);
+    if (this.slots.length > 0) return;
+    // No worker is left: nothing would ever answer, so every job fails now, with the reason.
+    this.broken = new Error(`no sweep worker could be started again (${err.message})`);
+    for (const job of [...this.jobs]) {
+      job.finish(this.broken);
+      this.forget(job);
+    }
+    this.onBroken?.(this.broken);
+  }
+
+  /** Checks, while chunks are out, that every worker holding some has been heard from lately. */
+  watch() {
+    if (this.watchdog !== null || this.inflight.size === 0) return;
+    this.watchdog = setTimeout(() => {
+      this.watchdog = null;
+      const now = performance.now();
+      for (const slot of [...this.slots]) {
+        if (slot.busy > 0 && now - slot.heard > this.stallMs) {
+          this.lose(slot, `a sweep worker stopped answering for ${Math.round(this.stallMs / 1000)} s`);
+        }
+      }
+      this.pump();
+      this.watch();
+    }, Math.max(50, this.stallMs / 4));
   }
 
   /**
@@ -239,7 +351,10 @@ export class SweepPool {
    */
   run(request) {
     const job = new Job(this, request);
-    if (job.omegas.length === 0) {
+    if (this.broken) {
+      job.promise.catch(() => {});
+      job.finish(this.broken);
+    } else if (job.omegas.length === 0) {
       job.finish();
     } else {
       this.jobs.push(job);
@@ -256,8 +371,13 @@ export class SweepPool {
   /** Stops the workers; jobs still running are cancelled first. */
   terminate() {
     this.cancelAll();
-    for (const slot of this.slots) slot.worker.terminate();
+    for (const slot of this.slots) {
+      slot.dead = true;
+      slot.worker.terminate();
+    }
     this.slots = [];
+    clearTimeout(this.watchdog);
+    this.watchdog = null;
   }
 
   /** Settles `job` as cancelled and tells the workers to drop its chunks they hold. */
@@ -286,14 +406,16 @@ export class SweepPool {
   /** Hands out chunks of the oldest jobs to workers with room in their queue. */
   pump() {
     for (const slot of this.slots) {
-      while (slot.ready && slot.busy < DEPTH) {
+      while (slot.ready && !slot.dead && slot.busy < DEPTH) {
         const job = this.jobs.find((j) => j.pending);
-        if (!job) return;
-        const indices = job.take();
+        if (!job) return this.watch();
+        const { indices, attempts } = job.take();
         const omegas = new Float64Array(indices.length);
         indices.forEach((i, j) => (omegas[j] = job.omegas[i]));
         const id = this.nextId++;
-        this.inflight.set(id, { job, indices, slot });
+        this.inflight.set(id, { job, indices, attempts, slot });
+        // An idle worker has nothing to say: its silence counts from its first chunk.
+        if (slot.busy === 0) slot.heard = performance.now();
         slot.busy++;
         slot.worker.postMessage(
           { type: 'chunk', id, params: job.params, settings: job.settings, omegas },
@@ -301,6 +423,7 @@ export class SweepPool {
         );
       }
     }
+    this.watch();
   }
 
   /** Handles a worker's answer for one chunk, or its word that it dropped some. */

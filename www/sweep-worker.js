@@ -2,7 +2,9 @@
  * One worker of the sweep pool (see sweep-pool.js): it loads the WebAssembly engine once and
  * then computes chunks of ω on request, one at a time, each in a single call into the engine.
  *
- * Messages in:  { type: 'chunk', id, params, settings, omegas: Float64Array }
+ * Messages in:  { type: 'init', module? }   (first: the compiled engine, or nothing to load the
+ *                 .wasm beside the package's script)
+ *               { type: 'chunk', id, params, settings, omegas: Float64Array }
  *               { type: 'drop', ids: number[] }   (chunks of a cancelled job, not yet started)
  * Messages out: { type: 'ready' } once the engine is loaded, or { type: 'fatal', message }
  *               { type: 'done', id, data: Float64Array, ms }   (8·n blocks, then total steps)
@@ -72,9 +74,24 @@ function schedule() {
   }
 }
 
+/** Loads the engine once: from the module the page compiled (one compile for all workers, and
+ * the only way for the single-file page, whose wasm has no URL), else from beside the script. */
+function load(module) {
+  init(module ? { module_or_path: module } : undefined).then(
+    () => {
+      loaded = true;
+      self.postMessage({ type: 'ready' });
+      if (queue.length > 0) schedule();
+    },
+    (err) => self.postMessage({ type: 'fatal', message: messageOf(err) }),
+  );
+}
+
 self.onmessage = (event) => {
   const msg = event.data;
-  if (msg.type === 'chunk') {
+  if (msg.type === 'init') {
+    load(msg.module);
+  } else if (msg.type === 'chunk') {
     queue.push(msg);
     schedule();
   } else if (msg.type === 'drop') {
@@ -88,11 +105,3 @@ self.onmessage = (event) => {
   }
 };
 
-init().then(
-  () => {
-    loaded = true;
-    self.postMessage({ type: 'ready' });
-    if (queue.length > 0) schedule();
-  },
-  (err) => self.postMessage({ type: 'fatal', message: messageOf(err) }),
-);

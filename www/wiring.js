@@ -9,9 +9,15 @@ import { modelNames } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio. */
-export function fit(canvas) {
-  const dpr = window.devicePixelRatio || 1;
+/**
+ * Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio, over `zoom`: the
+ * charts size their texts in CSS pixels of that ratio, so a buffer `zoom` times coarser shows
+ * them `zoom` times larger (the presentation mode's labels for the back of a room). A canvas
+ * that is not laid out (hidden) keeps its buffer. Returns whether the size changed.
+ */
+export function fit(canvas, zoom = 1) {
+  if (canvas.clientWidth === 0 || canvas.clientHeight === 0) return false;
+  const dpr = (window.devicePixelRatio || 1) / zoom;
   const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
   const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
   if (canvas.width !== w || canvas.height !== h) {
@@ -20,6 +26,25 @@ export function fit(canvas) {
     return true;
   }
   return false;
+}
+
+/**
+ * Calls `onChange` whenever the device pixel ratio changes (a window dragged to another
+ * screen, a browser zoom): no element's size changes then, so no ResizeObserver would tell.
+ */
+export function watchPixelRatio(onChange) {
+  const listen = () => {
+    const query = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    query.addEventListener(
+      'change',
+      () => {
+        onChange();
+        listen();
+      },
+      { once: true },
+    );
+  };
+  listen();
 }
 
 /** Play / pause, step and reset buttons, the speed select, and keys on the focused schematic. */
@@ -46,13 +71,13 @@ export function wireAnimation(schematic) {
   $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
 }
 
-/** The CSV buttons of the history and of the curves. */
+/** The CSV buttons of the history and of the curves; `sim` is the engine adapter. */
 export function wireExports({ sim, getState, getCurves, getSummary }) {
   const stamp = () => `state ${encodeHash(getState())}`;
   $('export-history-csv').addEventListener('click', () => {
     const names = modelNames(getState());
     const { samples, stride, dt } = getSummary();
-    const text = historyCsv(sim.history_series(), sim.overlay_series(), {
+    const text = historyCsv(sim.historySeries(), sim.overlaySeries(), {
       header: [
         `vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`,
         stamp(),

@@ -147,8 +147,12 @@ export async function sweepDone(page, timeout = 60_000) {
   await expect(page.locator('#box-eta')).toHaveAttribute('data-sweep-state', 'done', { timeout });
 }
 
-/** Types a value into a numeric field as a person would (select all, type). */
+/**
+ * Types a value into a numeric field as a person would (select all, type) and commits it with
+ * Enter, so it applies now rather than when the typing pauses (edit.js).
+ */
 export async function typeInto(page, name, text) {
   const field = page.locator(`#param-${name}`);
   await field.fill(String(text));
+  await field.press('Enter');
 }

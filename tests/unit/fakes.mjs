@@ -1,0 +1,79 @@
+// Stand-ins for the unit tests: the engine's parameters as `new Simulator().params()` gives
+// them, a fake wasm package for engine.js, and timers that run only when told.
+import { defaultState } from '../../www/state.js';
+
+/** The paper's values (13)–(14), as the engine reports them. */
+export const ENGINE_PARAMS = { mu: 2, h1: 0.1, h2: 0.1, n1: 1, a: 0.5, f2: 0.001, lambda: 100, initial: { u1: 0, u2: 0, v1: 0.05, v2: 0.15 } };
+export const ENGINE_SETTINGS = { model: 'penalty', switch_rule: 'located', dt: null, periods: null, max_periods: 1000, max_steps: 50_000_000, tolerance: 1e-9, warm_start: false };
+
+/** The page's default state from those. */
+export const DEFAULTS = defaultState(ENGINE_PARAMS, ENGINE_SETTINGS, 0.1);
+
+/**
+ * A fake wasm package: a Simulator that refuses μ ≤ 0 as the engine does, records what it is
+ * given, and traps (a WebAssembly.RuntimeError) in a drawing method when told to.
+ */
+export function fakeWasm({ stepsPerPeriod = 1000 } = {}) {
+  const made = [];
+  class Simulator {
+    constructor() {
+      this.calls = [];
+      this.freed = false;
+      this.trap = false;
+      made.push(this);
+    }
+    params() { return structuredClone(ENGINE_PARAMS); }
+    settings() { return { ...ENGINE_SETTINGS }; }
+    omega() { return 0.1; }
+    set_params(p) {
+      if (!(p.mu > 0)) throw new Error(`mu must be > 0, got ${p.mu}`);
+      this.calls.push(['set_params', p]);
+    }
+    set_settings(s) { this.calls.push(['set_settings', s]); }
+    set_omega(o) { this.calls.push(['set_omega', o]); }
+    set_overlay(on) { this.calls.push(['set_overlay', on]); }
+    characteristics() { return { steps_per_period: stepsPerPeriod, periods: 4, converged: true, eta: 0.1 }; }
+    run_history(tEnd, samples) {
+      this.calls.push(['run_history', tEnd, samples]);
+      return { dt: 0.01, samples, t_end: tEnd };
+    }
+    overlay_characteristics() { return undefined; }
+    draw_history() {
+      if (this.trap) throw new WebAssembly.RuntimeError('unreachable');
+      return [10, 990];
+    }
+    free() { this.freed = true; }
+  }
+  return { Simulator, made, last_panic: () => 'panicked at src/charts/history.rs: index out of bounds' };
+}
+
+/** Timers that fire only on `run(ms)`, in order of their due time. */
+export function fakeTimers() {
+  let now = 0;
+  let id = 0;
+  const due = new Map();
+  return {
+    set(f, ms) {
+      due.set(++id, { f, at: now + ms });
+      return id;
+    },
+    clear(i) {
+      due.delete(i);
+    },
+    /** Advances the clock by `ms`, running what falls due. */
+    run(ms) {
+      const end = now + ms;
+      for (;;) {
+        const next = [...due.entries()].sort((a, b) => a[1].at - b[1].at)[0];
+        if (!next || next[1].at > end) break;
+        due.delete(next[0]);
+        now = next[1].at;
+        next[1].f();
+      }
+      now = end;
+    },
+    get pending() {
+      return due.size;
+    },
+  };
+}
