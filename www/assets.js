@@ -27,12 +27,12 @@ export function fromBase64(text) {
 export async function compileEngine() {
   const embed = globalThis.VIBROMOTOR_EMBED;
   let bytes;
-  let where = 'the engine inlined in this page';
+  let where = 'The engine inlined in this page';
   if (embed) {
     bytes = fromBase64(embed.wasm);
   } else {
     const url = new URL('./pkg/vibromotor_bg.wasm', import.meta.url);
-    where = 'the engine (www/pkg/vibromotor_bg.wasm)';
+    where = 'The engine (www/pkg/vibromotor_bg.wasm)';
     let response;
     try {
       response = await fetch(url);

@@ -10,6 +10,9 @@
  * paper's switching rule, λ = 1000 and dt = 0.02 the coupling switches dozens of times a
  * period and the energy balance fails; f₂ = −0.01 leaves mass 2 going backwards below ω ≈ 0.1.
  *
+ * `show` names the time history the presentation mode shows (u1, u2, v1, v2 or w for
+ * du₁/dt − du₂/dt; u₂ when not named), the one the text asks to watch.
+ *
  * `exact` is the sentence an experiment adds once the engine offers the exact, step-free
  * integrator (its settings then have a `method` field): the experiment stays true without it.
  */
@@ -39,6 +42,7 @@ export const EXPERIMENTS = [
     id: 'resonance',
     title: 'Resonance: fastest is not most efficient',
     state: { omega: 1 },
+    show: 'u1',
     text: [
       'At ω = n₁ = 1 the force shakes mass 1 at its own frequency (resonance): it swings widest and pushes mass 2 fastest — the peak of the mean du₂/dt curve.',
       'But most of the drive’s work A_v goes into that swinging and is lost to friction, so η, the share that becomes useful work, is at its lowest right there (the red line on the η curve).',
@@ -48,6 +52,7 @@ export const EXPERIMENTS = [
     id: 'time-step',
     title: 'The time step limits λ',
     state: { omega: 1, lambda: 1000, dtAuto: false, dt: 0.02, rule: 'stepstart', window: '1' },
+    show: 'w',
     text: [
       'The coupling imitates a rigid push with a very stiff damper λ, and the paper’s integrator, which fixes the coupling for each whole time step, can follow it only with a step under the chatter bound 2μ/(λ(1+μ)) shown with “dt used”.',
       'Here λ = 1000 puts dt = 0.02 fifteen times over it: the coupling switches on and off from step to step (the green shading flickers, du₁/dt − du₂/dt jumps), the energy balance fails and the steady state takes dozens of periods.',

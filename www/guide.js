@@ -28,6 +28,8 @@ export function wireGuide({ defaults, applyState, settings }) {
     for (const b of buttons) b.setAttribute('aria-pressed', String(b.id === `exp-${id}` && !err));
     text.replaceChildren(el('strong', { text: `${exp.title}. ` }), err ? `It could not be set: ${err}` : experimentText(exp, caps));
     text.hidden = false;
+    // The presentation mode shows the time history the text asks to watch.
+    if (!err) document.documentElement.dataset.show = exp.show ?? 'u2';
   }
   return { choose };
 }

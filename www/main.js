@@ -347,7 +347,7 @@ export async function start() {
   addPngButtons(allCanvases); // each canvas in a positioned wrapper, which the cursors need
   const cursors = new HistoryCursors(HISTORY_IDS.map($));
 
-  wireAnimation(schematic);
+  const animation = wireAnimation(schematic);
 
   wireExports({ sim: engine, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
 
@@ -507,6 +507,7 @@ export async function start() {
       drawFailed(e);
     }
     cursors.place(schematic.t, schematic.playing);
+    animation.sync();
     // (A playing schematic asks for its own frames: its tick marks it dirty, see onChange.)
     if (!drawFailure?.hold && (Object.values(dirty).some(Boolean) || sweepStatus.pending)) schedule();
   }

@@ -47,7 +47,10 @@ export function watchPixelRatio(onChange) {
   listen();
 }
 
-/** Play / pause, step and reset buttons, the speed select, and keys on the focused schematic. */
+/**
+ * Play / pause, step and reset buttons, the speed select, and keys on the focused schematic.
+ * Returns { sync() }, which puts the play button right after the playback stopped by itself.
+ */
 export function wireAnimation(schematic) {
   const showPlaying = () => {
     $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
@@ -69,6 +72,8 @@ export function wireAnimation(schematic) {
     }
   });
   $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
+  // A playback that ends by itself (reduced motion does not loop) says so on its button.
+  return { sync: () => $('anim-play').getAttribute('aria-pressed') !== String(schematic.playing) && showPlaying() };
 }
 
 /** The CSV buttons of the history and of the curves; `sim` is the engine adapter. */

@@ -32,6 +32,7 @@ test('each sets only fields of the state, to values the page and its choices acc
     assert.ok(['penalty', 'clutch', 'both'].includes(s.model));
     assert.ok(WINDOWS.includes(String(s.window)), `${e.id}: window ${s.window}`);
     for (const k of Object.keys(FLAGS)) assert.equal(typeof s[k], typeof FLAGS[k], `${e.id}: ${k}`);
+    if (e.show !== undefined) assert.ok(['u1', 'u2', 'v1', 'v2', 'w'].includes(e.show), `${e.id}: show ${e.show}`);
   }
 });
 
