@@ -59,11 +59,15 @@ export class Edits {
     this.view.refused(name, on);
   }
 
-  /** Shows the outcome of an edit of `name`: the values in effect, and `err` if refused. */
-  shown(name, err, { keepField }) {
+  /**
+   * Shows the outcome of an edit of `name`: the values in effect, and `err` if refused, with
+   * the refused number (`what`) named, since the field will not keep showing it.
+   */
+  shown(name, err, { keepField, what }) {
     const state = this.getState();
     if (err) {
-      this.view.message(name, `${this.labelOf(name)}: ${err}. Still using ${state[name]}.`);
+      const refused = what === undefined ? '' : `${what} is not applied: `;
+      this.view.message(name, `${this.labelOf(name)}: ${refused}${err}. Still using ${state[name]}.`);
       this.mark(name, keepField);
       this.view.show(name, state[name], { keepField });
       return;
@@ -80,7 +84,7 @@ export class Edits {
     this.drop(name);
     this.typedFrom = null;
     const err = this.tryValue(name, value);
-    this.shown(name, err, { keepField: false });
+    this.shown(name, err, { keepField: false, what: value });
     return err;
   }
 
@@ -137,7 +141,8 @@ export class Edits {
     // A value applied as typed keeps its text ("1e-3") in the field; leaving shows it too
     // unless it reads as another number.
     const keepField = err ? !leaving : !leaving || parseNumber(this.view.text(name)) === this.getState()[name];
-    this.shown(name, err, { keepField });
+    // Text that is no number says so itself; a number refused is named in the message.
+    this.shown(name, err, { keepField, what: value === null ? undefined : p.text.trim() });
     return err;
   }
 

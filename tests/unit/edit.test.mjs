@@ -94,13 +94,13 @@ test('a refused value is marked while the field has the focus, and gives way whe
   p.keys('lambda', '1e9');
   p.timers.run(PAUSE_MS);
   assert.equal(p.state.lambda, 100);
-  assert.deepEqual(p.announced, ['lambda: over the step budget. Still using 100.']);
+  assert.deepEqual(p.announced, ['lambda: 1e9 is not applied: over the step budget. Still using 100.']);
   assert.ok(p.refused.has('lambda'));
   assert.equal(p.texts.lambda, '1e9', 'kept to be corrected');
   p.edits.leave('lambda');
   assert.ok(!p.refused.has('lambda'));
   assert.equal(p.texts.lambda, '100', 'not left standing as if applied');
-  assert.equal(p.messages.lambda, 'lambda: over the step budget. Still using 100.', 'the message says what was refused');
+  assert.equal(p.messages.lambda, 'lambda: 1e9 is not applied: over the step budget. Still using 100.', 'the message says what was refused');
   assert.equal(p.announced.length, 1);
 });
 
