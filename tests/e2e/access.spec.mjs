@@ -45,6 +45,13 @@ test('a phone (390 px): no horizontal scroll, the charts fit and are drawn, the 
   for (const id of ['chart-eta', 'chart-u1', 'chart-phase', 'schematic']) {
     const info = await canvasInfo(page, id);
     expect(info.inked, `#${id} drawn`).toBeGreaterThan(0.01 * info.width * info.height);
+    // Scrolled to, nothing lies over it (a panel that stuck to the top once covered them).
+    await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+    const top = await page.locator(`#${id}`).evaluate((c) => {
+      const r = c.getBoundingClientRect();
+      return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2)?.id;
+    });
+    expect(top, `what is seen at the middle of #${id}`).toBe(id);
   }
   // A slider and a field, as a thumb and a keyboard would use them; big enough to hit.
   const slider = page.locator('#slider-omega');
