@@ -59,7 +59,12 @@ function reloadedHash() {
 export async function start() {
   const module = await compileEngine();
   await init({ module_or_path: module });
-  const engine = new Engine(wasm, { onTrap: (message) => (trapNotice = `The engine hit an internal error (${message}) and was restarted with the values in effect.`) });
+  const engine = new Engine(wasm, {
+    onTrap: (message) => {
+      trapNotice = `The engine hit an internal error (${message}) and was restarted with the values in effect.`;
+      dirty.warnings = true;
+    },
+  });
   const defaults = engine.defaults;
   let state = { ...defaults };
   let result = null; // { summary, chars, overlayChars, periods }
@@ -120,6 +125,7 @@ export async function start() {
     }
     state = next.periods === r.periods ? next : { ...next, periods: r.periods };
     result = r;
+    trapNotice = null; // the restarted engine has run a state of its own since
     redrawAll();
     dirty.hash = true;
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
