@@ -60,6 +60,9 @@ export class MainThreadPool {
   }
 }
 
+/** The longest the workers may take to load before the curves are computed on the page (ms). */
+const READY_MS = 20_000;
+
 /**
  * Runs the sweeps for the page and keeps the latest finished curves.
  *
@@ -93,7 +96,16 @@ export class Curves {
       // When the pool loses every worker, the sweep running fails with the reason (onError);
       // the next one is computed on the page.
       this.pool = new SweepPool({ ...pool, onBroken: (err) => toPage(err.message) });
-      this.ready = this.pool.ready.catch((err) => toPage(`Web Workers could not start: ${err.message}`));
+      // Workers that neither load nor fail (a browser that never answers) count as failed.
+      let timer;
+      const late = new Promise((_, reject) => (timer = setTimeout(() => reject(new Error(`they did not load within ${READY_MS / 1000} s`)), READY_MS)));
+      this.ready = Promise.race([this.pool.ready, late])
+        .catch((err) => {
+          if (this.pool === this.fallback) return;
+          this.pool.terminate();
+          toPage(`Web Workers could not start: ${err.message}`);
+        })
+        .finally(() => clearTimeout(timer));
     } catch (err) {
       this.pool = this.fallback;
       this.ready = Promise.resolve();

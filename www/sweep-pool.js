@@ -230,7 +230,7 @@ export class SweepPool {
   /** Starts one worker; its `loaded` promise settles when the engine is loaded or fails to. */
   spawn() {
     const worker = this.createWorker();
-    const slot = { worker, ready: false, busy: 0, heard: 0, dead: false };
+    const slot = { worker, ready: false, busy: 0, heard: 0, dead: false, born: performance.now() };
     slot.loaded = new Promise((resolve, reject) => {
       worker.onmessage = (event) => {
         if (slot.dead) return;
@@ -328,15 +328,21 @@ export class SweepPool {
     this.onBroken?.(this.broken);
   }
 
-  /** Checks, while chunks are out, that every worker holding some has been heard from lately. */
+  /**
+   * Checks, while chunks are out or wait, that every worker holding some has been heard from
+   * lately, and that no replacement takes longer than `stallMs` to load.
+   */
   watch() {
-    if (this.watchdog !== null || this.inflight.size === 0) return;
+    if (this.watchdog !== null || (this.inflight.size === 0 && !this.jobs.some((j) => j.pending))) return;
     this.watchdog = setTimeout(() => {
       this.watchdog = null;
       const now = performance.now();
+      const seconds = Math.round(this.stallMs / 1000);
       for (const slot of [...this.slots]) {
         if (slot.busy > 0 && now - slot.heard > this.stallMs) {
-          this.lose(slot, `a sweep worker stopped answering for ${Math.round(this.stallMs / 1000)} s`);
+          this.lose(slot, `a sweep worker stopped answering for ${seconds} s`);
+        } else if (!slot.ready && !slot.dead && now - slot.born > this.stallMs) {
+          this.respawnFailed(slot, new Error(`a sweep worker did not load within ${seconds} s`));
         }
       }
       this.pump();

@@ -7,7 +7,8 @@ import { SweepPool, FIELDS } from '../../www/sweep-pool.js';
 /**
  * A fake worker speaking the worker's protocol. `behaviour(n)` for the n-th worker made:
  * 'ok', 'silent-after-1' (answers one chunk, then never again, as a killed worker), 'silent',
- * 'no-load' (its engine fails to load), 'throw-after-1' (an uncaught error after one chunk).
+ * 'no-load' (its engine fails to load), 'hang' (it never says it loaded or failed),
+ * 'throw-after-1' (an uncaught error after one chunk).
  */
 function workers(behaviour) {
   const made = [];
@@ -26,7 +27,7 @@ function workers(behaviour) {
         if (w.terminated) return;
         if (msg.type === 'init') {
           if (kind === 'no-load') w.post({ type: 'fatal', message: 'no engine here' });
-          else w.post({ type: 'ready' });
+          else if (kind !== 'hang') w.post({ type: 'ready' });
         } else if (msg.type === 'chunk') {
           const gone = kind === 'silent' || (kind.endsWith('after-1') && answered >= 1);
           if (gone && kind.startsWith('throw')) return setImmediate(() => w.onerror?.({ message: 'RangeError: out of memory', preventDefault() {} }));
@@ -100,6 +101,14 @@ test('replacements that cannot load leave the pool broken: sweeps fail at once, 
   // Four replacements (two per worker) were tried, besides the two that died.
   assert.equal(w.made.length, 2 + 2 + 4);
   await assert.rejects(pool.run({ omegas }).promise, /no sweep worker/);
+});
+
+test('replacements that never finish loading count as failed: the sweep still ends, with the reason', async () => {
+  const w = workers((n) => (n < 2 ? 'silent-after-1' : 'hang'));
+  const pool = new SweepPool({ workers: 2, createWorker: w.create, stallMs: 40 });
+  await pool.ready;
+  await assert.rejects(pool.run({ omegas }).promise, /no sweep worker could be started again \(a sweep worker did not load within 0 s\)/);
+  assert.ok(w.made.slice(2).every((x) => x.terminated), 'the hung ones are terminated');
 });
 
 test('an idle pool sets no timer: the watchdog runs only while chunks are out', async () => {
