@@ -9,9 +9,15 @@ import { modelNames } from './readouts.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio. */
-export function fit(canvas) {
-  const dpr = window.devicePixelRatio || 1;
+/**
+ * Sizes a canvas's pixel buffer to its CSS box times the device pixel ratio, over `zoom`: the
+ * charts size their texts in CSS pixels of that ratio, so a buffer `zoom` times coarser shows
+ * them `zoom` times larger (the presentation mode's labels for the back of a room). A canvas
+ * that is not laid out (hidden) keeps its buffer. Returns whether the size changed.
+ */
+export function fit(canvas, zoom = 1) {
+  if (canvas.clientWidth === 0 || canvas.clientHeight === 0) return false;
+  const dpr = (window.devicePixelRatio || 1) / zoom;
   const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
   const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
   if (canvas.width !== w || canvas.height !== h) {
@@ -22,7 +28,29 @@ export function fit(canvas) {
   return false;
 }
 
-/** Play / pause, step and reset buttons, the speed select, and keys on the focused schematic. */
+/**
+ * Calls `onChange` whenever the device pixel ratio changes (a window dragged to another
+ * screen, a browser zoom): no element's size changes then, so no ResizeObserver would tell.
+ */
+export function watchPixelRatio(onChange) {
+  const listen = () => {
+    const query = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    query.addEventListener(
+      'change',
+      () => {
+        onChange();
+        listen();
+      },
+      { once: true },
+    );
+  };
+  listen();
+}
+
+/**
+ * Play / pause, step and reset buttons, the speed select, and keys on the focused schematic.
+ * Returns { sync() }, which puts the play button right after the playback stopped by itself.
+ */
 export function wireAnimation(schematic) {
   const showPlaying = () => {
     $('anim-play').textContent = schematic.playing ? '❚❚ Pause' : '▶ Play';
@@ -44,15 +72,17 @@ export function wireAnimation(schematic) {
     }
   });
   $('anim-speed').addEventListener('change', (e) => (schematic.speed = Number(e.target.value)));
+  // A playback that ends by itself (reduced motion does not loop) says so on its button.
+  return { sync: () => $('anim-play').getAttribute('aria-pressed') !== String(schematic.playing) && showPlaying() };
 }
 
-/** The CSV buttons of the history and of the curves. */
+/** The CSV buttons of the history and of the curves; `sim` is the engine adapter. */
 export function wireExports({ sim, getState, getCurves, getSummary }) {
   const stamp = () => `state ${encodeHash(getState())}`;
   $('export-history-csv').addEventListener('click', () => {
     const names = modelNames(getState());
     const { samples, stride, dt } = getSummary();
-    const text = historyCsv(sim.history_series(), sim.overlay_series(), {
+    const text = historyCsv(sim.historySeries(), sim.overlaySeries(), {
       header: [
         `vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`,
         stamp(),
