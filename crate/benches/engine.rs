@@ -1,12 +1,13 @@
 //! Criterion benchmarks of the engine at the paper's parameters, through the public API only:
 //! the step loop (steps/s over a fixed number of periods, the paper's way), one steady-state
 //! computation, and SWEEP-120 (ω = 0.1 … 3 in 120 points). Every throughput is the engine's
-//! own step count, substeps of split steps included, the count the step budget bounds.
+//! own step count, substeps of split steps included, the count the step budget bounds; the
+//! exact integrator's, in steady states per second.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 use vibromotor::known::paper;
-use vibromotor::{characteristics, sweep, Grid, Settings};
+use vibromotor::{characteristics, sweep, Grid, Method, Settings};
 
 /// About this many steps per measurement of the step loop.
 const STEPS: u64 = 1_000_000;
@@ -68,5 +69,42 @@ fn sweep_120(c: &mut Criterion) {
     println!("SWEEP-120: {steps} Newmark steps in all");
 }
 
-criterion_group!(benches, step_loop, steady_state, sweep_120);
+/// The exact integrator: steady states per second over SWEEP-120's grid, each solved from the
+/// initial conditions (cold) and, as a sweep can, from the previous ω's orbit (warm).
+fn exact_steady_states(c: &mut Criterion) {
+    let p = paper();
+    let grid = Grid {
+        omega_min: 0.1,
+        omega_max: 3.0,
+        points: 120,
+        log: false,
+    };
+    let mut group = c.benchmark_group("exact");
+    group.throughput(Throughput::Elements(grid.points as u64));
+    group.sample_size(20);
+    for warm_start in [false, true] {
+        let settings = Settings {
+            method: Method::Exact,
+            warm_start,
+            ..Settings::default()
+        };
+        let name = if warm_start {
+            "steady-states-warm"
+        } else {
+            "steady-states-cold"
+        };
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(sweep(&p, &grid, &settings).unwrap()))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    step_loop,
+    steady_state,
+    sweep_120,
+    exact_steady_states
+);
 criterion_main!(benches);

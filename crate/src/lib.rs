@@ -30,5 +30,6 @@ pub use model::error::Error;
 pub use model::input::Input;
 pub use model::params::{Initial, Params};
 pub use model::settings::{
-    check_omega, Model, Settings, SwitchRule, AUTO_STEPS_PER_PERIOD, CHATTER_SAFETY, MAX_TOLERANCE,
+    check_omega, Method, Model, Settings, SwitchRule, AUTO_STEPS_PER_PERIOD, CHATTER_SAFETY,
+    MAX_TOLERANCE,
 };

@@ -5,7 +5,7 @@ use proptest::prelude::*;
 use vibromotor::known::paper;
 use vibromotor::{
     characteristics, characteristics_from, history, sweep, sweep_omegas, Error, Grid, Initial,
-    Model, Params, Settings,
+    Method, Model, Params, Settings,
 };
 
 #[test]
@@ -189,12 +189,18 @@ fn any_settings() -> impl Strategy<Value = Settings> {
         prop::option::of(0u32..50),
         any::<bool>(),
         any::<bool>(),
+        any::<bool>(),
     )
-        .prop_map(|(dt, tolerance, periods, clutch, use_dt)| Settings {
+        .prop_map(|(dt, tolerance, periods, clutch, use_dt, exact)| Settings {
             model: if clutch {
                 Model::Clutch
             } else {
                 Model::Penalty
+            },
+            method: if exact {
+                Method::Exact
+            } else {
+                Method::Newmark
             },
             dt: use_dt.then_some(dt),
             periods,

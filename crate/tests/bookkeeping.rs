@@ -163,3 +163,17 @@ fn too_many_points_are_refused_as_too_many() {
         "points must be ≥ 1, got 0"
     );
 }
+
+#[test]
+fn a_fixed_number_of_periods_is_integrated_in_full_even_once_steady() {
+    // At ω = 0.1 plain periods settle within ten; the paper's way integrates all it is asked.
+    let s = Settings {
+        periods: Some(40),
+        accelerate: false,
+        ..Settings::default()
+    };
+    let c = characteristics(&paper(), 0.1, &s).unwrap();
+    assert_eq!(c.periods, 40);
+    assert!(c.converged, "{c:?}");
+    assert!(c.steps >= 40 * c.steps_per_period);
+}

@@ -5,7 +5,7 @@
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use proptest::prelude::*;
-use vibromotor::{characteristics, history, Initial, Model, Params, Settings};
+use vibromotor::{characteristics, history, Initial, Method, Model, Params, Settings};
 
 /// Parameters a user can set on the page, kept where the default step budget suffices: λ up to
 /// 500 at μ ≥ 0.2 needs at most about 2·10⁵ steps per period at ω ≥ 0.1.
@@ -36,14 +36,18 @@ fn model() -> impl Strategy<Value = Model> {
     prop_oneof![Just(Model::Penalty), Just(Model::Clutch)]
 }
 
+fn method() -> impl Strategy<Value = Method> {
+    prop_oneof![Just(Method::Newmark), Just(Method::Exact)]
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     #[test]
     fn valid_input_reaches_a_steady_state_that_balances(
-        p in valid_params(), omega in 0.1..5.0f64, model in model(),
+        p in valid_params(), omega in 0.1..5.0f64, model in model(), method in method(),
     ) {
-        let s = Settings { model, ..Settings::default() };
+        let s = Settings { model, method, ..Settings::default() };
         let c = characteristics(&p, omega, &s).unwrap();
         prop_assert!(c.converged, "no steady state: {c:?}");
         prop_assert!(c.change <= s.tolerance, "converged with change {}", c.change);
@@ -58,26 +62,30 @@ proptest! {
         prop_assert!(c.periods >= 1 && c.periods <= s.max_periods);
         prop_assert!(c.steps >= u64::from(c.periods) * c.steps_per_period);
         prop_assert!(c.steps <= s.max_steps);
+        // The exact method reports no time step; Newmark's divides the period.
+        prop_assert_eq!(c.dt.is_nan(), method == Method::Exact);
         prop_assert!((0.0..=1.0).contains(&c.engaged_fraction), "{}", c.engaged_fraction);
     }
 
     #[test]
     fn a_fixed_number_of_periods_is_exactly_what_is_integrated(
-        p in valid_params(), omega in 0.3..5.0f64, periods in 1u32..6, model in model(),
+        p in valid_params(), omega in 0.3..5.0f64, periods in 1u32..6, model in model(), method in method(),
     ) {
-        let s = Settings { model, periods: Some(periods), ..Settings::default() };
+        let s = Settings { model, method, periods: Some(periods), ..Settings::default() };
         let c = characteristics(&p, omega, &s).unwrap();
         prop_assert_eq!(c.periods, periods);
         prop_assert!(c.steps >= u64::from(periods) * c.steps_per_period);
         // `converged` says whether the last two boundaries agree, whatever the periods.
-        prop_assert_eq!(c.converged, c.change <= s.tolerance);
+        if method == Method::Newmark {
+            prop_assert_eq!(c.converged, c.change <= s.tolerance);
+        }
     }
 
     #[test]
     fn histories_are_finite_and_sampled_as_asked(
-        p in valid_params(), omega in 0.3..5.0f64, model in model(), t_end in 1.0..60.0f64, n in 2usize..3000,
+        p in valid_params(), omega in 0.3..5.0f64, model in model(), method in method(), t_end in 1.0..60.0f64, n in 2usize..3000,
     ) {
-        let s = Settings { model, ..Settings::default() };
+        let s = Settings { model, method, ..Settings::default() };
         let h = history(&p, omega, &s, t_end, n).unwrap();
         prop_assert!(h.len() >= 2 && h.len() <= n + 2, "{} samples for {n}", h.len());
         prop_assert_eq!(h.t[0], 0.0);

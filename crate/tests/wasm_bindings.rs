@@ -46,6 +46,16 @@ fn a_misspelt_setting_is_refused() {
     let mut sim = Simulator::new();
     let e = sim.set_settings(js(r#"{"dtt": 0.01}"#)).unwrap_err();
     assert!(message(e).starts_with("unknown field \"dtt\" in the settings"));
+    let e = sweep_packed(js("{}"), js(r#"{"methd": "exact"}"#), &[1.0]).unwrap_err();
+    assert_eq!(
+        message(e),
+        "unknown field \"methd\" in the settings (did you mean \"method\"?)"
+    );
+    let e = sim.set_settings(js(r#"{"method": "exakt"}"#)).unwrap_err();
+    assert_eq!(
+        message(e),
+        "method must be one of \"newmark\", \"exact\", got \"exakt\""
+    );
 }
 
 #[wasm_bindgen_test]
@@ -96,4 +106,48 @@ fn well_formed_input_is_read_with_defaults_for_what_is_missing() {
         other[2],
         sweep_packed(JsValue::NULL, JsValue::NULL, &omegas).unwrap()[2]
     );
+}
+
+#[wasm_bindgen_test]
+fn the_exact_method_runs_through_the_bindings() {
+    let omegas = [0.5, 3.0];
+    let newmark = sweep_packed(JsValue::NULL, JsValue::NULL, &omegas).unwrap();
+    let exact = sweep_packed(JsValue::NULL, js(r#"{"method": "exact"}"#), &omegas).unwrap();
+    // η (block 4) agrees to Newmark's accuracy, and the exact energy residual (block 5) is at
+    // rounding.
+    for i in 0..2 {
+        let (a, b) = (newmark[4 * 2 + i], exact[4 * 2 + i]);
+        assert!((a / b - 1.0).abs() < 1e-4, "{a} vs {b}");
+        assert!(exact[5 * 2 + i].abs() < 1e-12);
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_simulator_compares_newmark_with_the_exact_motion() {
+    let mut sim = Simulator::new();
+    sim.set_omega(1.0).unwrap();
+    assert!(sim.exact_characteristics().unwrap().is_undefined());
+    sim.set_comparison("method").unwrap();
+    let get = |v: &JsValue, k: &str| {
+        js_sys::Reflect::get(v, &k.into())
+            .unwrap()
+            .as_f64()
+            .unwrap()
+    };
+    let newmark = sim.characteristics().unwrap();
+    let overlay = sim.overlay_characteristics().unwrap();
+    let exact = sim.exact_characteristics().unwrap();
+    // The overlay is the exact run, and Newmark is within its accuracy target of it.
+    assert_eq!(get(&overlay, "eta"), get(&exact, "eta"));
+    assert!(get(&exact, "dt").is_nan());
+    let error = (get(&newmark, "eta") / get(&exact, "eta") - 1.0).abs();
+    assert!(error > 0.0 && error < 1e-4, "{error}");
+    sim.run_history(20.0, 400).unwrap();
+    assert_eq!(
+        sim.overlay_series().len(),
+        sim.overlay_series().len() / 6 * 6
+    );
+    assert!(!sim.overlay_series().is_empty());
+    let e = sim.set_comparison("methods").unwrap_err();
+    assert!(message(e).contains("\"methods\""));
 }

@@ -6,7 +6,7 @@ use crate::integrators::integrals::Integrals;
 use crate::integrators::integrator::{Integrator, Point, Task};
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
-use crate::model::settings::Settings;
+use crate::model::settings::{Method, Settings};
 
 /// A time history sampled every `stride` steps from t = 0, as parallel arrays.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -59,7 +59,9 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// Integrates from the initial conditions to `t_end` and keeps at most about `max_samples`
 /// samples (every step when the run is short enough). The time step is chosen as for
-/// [`crate::characteristics`](fn@crate::characteristics) at this ω, so histories and characteristics agree.
+/// [`crate::characteristics`](fn@crate::characteristics) at this ω, so histories and
+/// characteristics agree; the exact method samples every t_end/max_samples (rounded to divide
+/// the period), its switches exact in between.
 pub fn history(
     params: &Params,
     omega: f64,
@@ -67,6 +69,23 @@ pub fn history(
     t_end: f64,
     max_samples: usize,
 ) -> Result<History, Error> {
+    // The exact integrator takes no step: its grid is where the history is sampled, so unless
+    // a dt is given it is set to the sampling interval (switch instants stay exact within).
+    // The most whole steps per period that keep the run within the samples asked for.
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let per_period = (max_samples.clamp(1, MAX_SAMPLES) as f64 * period / t_end)
+        .floor()
+        .max(1.0);
+    let resolution = Settings {
+        dt: Some(period / per_period),
+        ..*settings
+    };
+    let usable = t_end > 0.0 && per_period.is_finite();
+    let settings = if settings.method == Method::Exact && settings.dt.is_none() && usable {
+        &resolution
+    } else {
+        settings
+    };
     let task = Sampling {
         t_end,
         max_samples,

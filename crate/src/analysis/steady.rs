@@ -92,6 +92,8 @@ pub(crate) fn solve<I: Integrator>(
     // (substeps included) as work: the budget bounds the work, not only the whole steps.
     let mut extra = 0u32;
     let mut work = 0u64;
+    // Jumps that failed to bring the boundaries closer, and periods to wait before the next.
+    let (mut failed_jumps, mut wait) = (0u32, 0u32);
     for k in 1..=max_periods {
         let before = state;
         let mut sums = Integrals::default();
@@ -100,16 +102,23 @@ pub(crate) fn solve<I: Integrator>(
         work += sums.steps;
         let (from, to) = (integrator.point(&before), integrator.point(&state));
         let change = relative_change(periodic_part(from), periodic_part(to), &sums, period, omega);
-        let converged = change <= settings.tolerance;
+        let converged = integrator.settled(change, last_change, settings.tolerance);
         let out_of_work = work >= settings.max_steps && settings.periods.is_none();
-        if converged || k == max_periods || out_of_work || !change.is_finite() {
+        // A fixed number of periods (the paper's way) is integrated in full, converged or not.
+        let done = converged && settings.periods.is_none();
+        if done || k == max_periods || out_of_work || !change.is_finite() {
+            // A dt-free integrator reports no time step (NaN) and no steps per period.
+            let (dt, per_period) = match integrator.time_step() {
+                Some(dt) => (dt, n),
+                None => (f64::NAN, 0),
+            };
             let mut c = Characteristics::from_period(
                 params,
                 omega,
                 &sums,
                 to.u2 - from.u2,
-                integrator.dt(),
-                n,
+                dt,
+                per_period,
                 integrator.chatter_bound(),
             );
             // A jump through a nearly singular Jacobian can land on a state that repeats only
@@ -130,12 +139,22 @@ pub(crate) fn solve<I: Integrator>(
             c.change = change;
             return Ok((c, state));
         }
-        if pre_jump.take().is_some() && change >= last_change {
-            // The jump did not bring the boundary states closer: the map is not as linear here
-            // as Newton assumes, so plain periods take over.
-            accelerate = false;
+        if let Some(origin) = pre_jump.take() {
+            if change >= last_change {
+                // The jump did not bring the boundaries closer (the switches moved, or the map
+                // is not as linear here as Newton assumes): go back to where it started, let
+                // plain periods bring the state nearer, then try again, a little later each
+                // time; after MAX_FAILED_JUMPS failures, plain periods only.
+                state = origin;
+                failed_jumps += 1;
+                wait = failed_jumps;
+                accelerate &= failed_jumps < MAX_FAILED_JUMPS;
+                continue;
+            }
         }
-        if accelerate {
+        if accelerate && wait > 0 {
+            wait -= 1;
+        } else if accelerate {
             // Plain periods shrink the change by about change/last_change each; where they
             // would reach the tolerance in no more periods than a jump costs, jumping is waste.
             let ratio = change / last_change;
@@ -145,7 +164,8 @@ pub(crate) fn solve<I: Integrator>(
             let worth_it = cost == 0 || (ratio < 1.0 && plain_periods > f64::from(cost + 1));
             if worth_it {
                 let origin = state;
-                match integrator.jump(&before, &mut state, &record) {
+                let jumped = integrator.jump(&before, &mut state, &record);
+                match jumped {
                     Jump::Done {
                         extra_periods,
                         extra_steps,
@@ -180,6 +200,9 @@ pub(crate) fn solve<I: Integrator>(
     }
     unreachable!("the loop returns at its last period")
 }
+
+/// Jumps that may fail to bring the boundaries closer before the solver stops jumping.
+const MAX_FAILED_JUMPS: u32 = 3;
 
 /// The largest relative energy-balance residual accepted on the period that confirms a jump.
 const JUMP_RESIDUAL_LIMIT: f64 = 1e-3;

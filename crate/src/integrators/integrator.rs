@@ -68,6 +68,18 @@ pub(crate) trait Integrator {
     /// The largest time step at which the coupling does not chatter (infinite where it cannot).
     fn chatter_bound(&self) -> f64;
 
+    /// The integration time step, or `None` for an integrator that takes none (the exact one,
+    /// whose grid only says where states are reported).
+    fn time_step(&self) -> Option<f64> {
+        Some(self.dt())
+    }
+
+    /// Whether a period whose boundary states changed by `change` (the period before by
+    /// `last`) ends the search for the steady state with tolerance `tolerance`.
+    fn settled(&self, change: f64, _last: f64, tolerance: f64) -> bool {
+        change <= tolerance
+    }
+
     /// The state at `p.t` with the given displacements and velocities, the rest (mode,
     /// accelerations) worked out from the equations of motion.
     fn start(&self, p: Point) -> Self::State;

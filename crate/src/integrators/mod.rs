@@ -1,9 +1,10 @@
 //! The integrators of the model, behind one interface ([`integrator::Integrator`]): the
-//! paper's penalty model by Newmark's method (`penalty.rs` on `newmark.rs`) and the ideal
-//! clutch (`clutch.rs`). [`run`] is the one place that picks the integrator the settings ask
+//! paper's penalty model by Newmark's method (`penalty.rs` on `newmark.rs`), the ideal
+//! clutch (`clutch.rs`), and both models solved exactly, without a time step (`exact.rs`). [`run`] is the one place that picks the integrator the settings ask
 //! for; everything in `analysis` is written against the interface.
 
 pub(crate) mod clutch;
+pub(crate) mod exact;
 pub(crate) mod integrals;
 pub(crate) mod integrator;
 pub(crate) mod newmark;
@@ -12,8 +13,9 @@ pub(crate) mod root;
 
 use crate::model::error::Error;
 use crate::model::params::Params;
-use crate::model::settings::{Model, Settings, SwitchRule};
+use crate::model::settings::{Method, Model, Settings, SwitchRule};
 use clutch::Clutch;
+use exact::Exact;
 use integrator::Task;
 use penalty::Penalty;
 
@@ -25,6 +27,9 @@ pub(crate) fn run<T: Task>(
     settings: &Settings,
     task: T,
 ) -> Result<T::Output, Error> {
+    if settings.method == Method::Exact {
+        return task.run(&Exact::new(params, omega, settings)?);
+    }
     match (settings.model, settings.switch_rule) {
         (Model::Penalty, SwitchRule::Located) => {
             task.run(&Penalty::<true>::new(params, omega, settings)?)

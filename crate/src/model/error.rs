@@ -71,6 +71,13 @@ pub enum Error {
         /// What it was, as written (strings quoted).
         got: String,
     },
+    /// The exact integrator cannot solve this parameter set (its coupled modes nearly
+    /// coincide, or too many exponents coincide: cases of measure zero); Newmark can.
+    #[error("the exact integrator cannot solve this case ({what}); use method \"newmark\"")]
+    ExactUnsupported {
+        /// Why, in words.
+        what: &'static str,
+    },
     /// A sweep's range is empty or reversed.
     #[error("the ω range must satisfy 0 < omega_min ≤ omega_max, got {min} … {max}")]
     BadRange {

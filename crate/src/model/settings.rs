@@ -17,6 +17,18 @@ pub enum Model {
     Clutch,
 }
 
+/// How the model is integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Newmark's constant average acceleration with a fixed step (the paper's method).
+    #[default]
+    Newmark,
+    /// Exact, without a time step: each coupling mode solved in closed form, the switches
+    /// located on the exact motion, Newton on the period map with its exact Jacobian.
+    Exact,
+}
+
 /// How the fixed-step scheme decides whether the penalty coupling acts during a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -37,6 +49,8 @@ pub enum SwitchRule {
 pub struct Settings {
     /// The model of the coupling.
     pub model: Model,
+    /// The integration method.
+    pub method: Method,
     /// The switch rule of the penalty model.
     pub switch_rule: SwitchRule,
     /// Requested time step; `None` chooses one automatically. Either way a period is divided
@@ -65,6 +79,7 @@ impl Default for Settings {
     fn default() -> Self {
         Self {
             model: Model::Penalty,
+            method: Method::Newmark,
             switch_rule: SwitchRule::Located,
             dt: None,
             periods: None,
@@ -78,8 +93,9 @@ impl Default for Settings {
 }
 
 /// The fields of [`Settings`] as input objects name them.
-const SETTINGS_FIELDS: [&str; 9] = [
+const SETTINGS_FIELDS: [&str; 10] = [
     "model",
+    "method",
     "switch_rule",
     "dt",
     "periods",
@@ -91,8 +107,8 @@ const SETTINGS_FIELDS: [&str; 9] = [
 ];
 
 impl Settings {
-    /// Reads settings from a loosely typed object (`{ model: "penalty" | "clutch",
-    /// switch_rule: "located" | "stepstart", dt: number | null, periods: whole | null,
+    /// Reads settings from a loosely typed object (`{ model: "penalty" | "clutch", method:
+    /// "newmark" | "exact", switch_rule: "located" | "stepstart", dt: number | null, periods: whole | null,
     /// tolerance, max_periods, accelerate, max_steps, warm_start }`): missing fields take the
     /// defaults; an unknown field or a value of the wrong type is refused, naming it. Ranges are
     /// checked by [`validate`](Self::validate).
@@ -101,6 +117,9 @@ impl Settings {
         let mut s = Settings::default();
         if let Some(i) = f.choice("model", &["penalty", "clutch"])? {
             s.model = [Model::Penalty, Model::Clutch][i];
+        }
+        if let Some(i) = f.choice("method", &["newmark", "exact"])? {
+            s.method = [Method::Newmark, Method::Exact][i];
         }
         if let Some(i) = f.choice("switch_rule", &["located", "stepstart"])? {
             s.switch_rule = [SwitchRule::Located, SwitchRule::StepStart][i];

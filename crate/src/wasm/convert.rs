@@ -4,7 +4,8 @@
 use wasm_bindgen::prelude::*;
 
 use crate::{
-    history, Characteristics, Error, History, Initial, Input, Model, Params, Settings, WarmStart,
+    history, Characteristics, Error, History, Initial, Input, Method, Model, Params, Settings,
+    WarmStart,
 };
 
 /// An engine error as a JavaScript `Error` carrying the engine's readable message. A step
@@ -66,11 +67,13 @@ pub(super) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsValue> 
         .map_err(|e| js_message(&format!("could not convert the result: {e}")))
 }
 
-/// The legend name of a model.
-pub(super) fn model_name(model: Model) -> &'static str {
-    match model {
-        Model::Penalty => "penalty model (paper)",
-        Model::Clutch => "ideal clutch (λ → ∞)",
+/// The legend name of a run: its model, and its method where it is the exact one.
+pub(super) fn run_name(settings: &Settings) -> &'static str {
+    match (settings.model, settings.method) {
+        (Model::Penalty, Method::Newmark) => "penalty model (paper)",
+        (Model::Clutch, Method::Newmark) => "ideal clutch (λ → ∞)",
+        (Model::Penalty, Method::Exact) => "penalty model, exact",
+        (Model::Clutch, Method::Exact) => "ideal clutch, exact",
     }
 }
 

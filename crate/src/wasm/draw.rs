@@ -4,12 +4,12 @@
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use super::convert::{js_message, model_name};
+use super::convert::{js_message, run_name};
 use super::Simulator;
 use crate::charts::curve::{self, Curve, Kind};
 use crate::charts::history::{self as time_chart, Series, TimeChart};
 use crate::charts::phase::{self, Orbit};
-use crate::{Characteristics, History, Model};
+use crate::{Characteristics, History, Settings};
 
 /// One time-history panel: canvas, caption, axis label, values, overlaid values.
 type Panel<'a> = (
@@ -112,23 +112,20 @@ impl Simulator {
             .history
             .as_ref()
             .ok_or_else(|| js_message("no history yet: call run_history first"))?;
-        fn orbit<'a>(h: &'a History, steady: Option<&'a History>, m: Model) -> Orbit<'a> {
+        fn orbit<'a>(h: &'a History, steady: Option<&'a History>, s: &Settings) -> Orbit<'a> {
             Orbit {
                 t: &h.t,
                 u1: &h.u1,
                 v1: &h.v1,
                 steady: steady.map(|s| (&s.u1[..], &s.v1[..])),
-                name: model_name(m),
+                name: run_name(s),
             }
         }
-        let primary = orbit(h, self.orbit.as_ref(), self.settings.model);
-        let overlay = self.overlay_history.as_ref().map(|o| {
-            orbit(
-                o,
-                self.overlay_orbit.as_ref(),
-                self.overlay_settings().model,
-            )
-        });
+        let primary = orbit(h, self.orbit.as_ref(), &self.settings);
+        let overlay = self
+            .overlay_history
+            .as_ref()
+            .map(|o| orbit(o, self.overlay_orbit.as_ref(), &self.overlay_settings()));
         let period = 2.0 * std::f64::consts::PI / self.omega;
         phase::draw(canvas, primary, overlay, period)
     }
@@ -163,8 +160,8 @@ impl Simulator {
         let overlay = (!overlay.is_empty()).then(|| {
             (
                 overlay,
-                model_name(self.settings.model),
-                model_name(self.overlay_settings().model),
+                run_name(&self.settings),
+                run_name(&self.overlay_settings()),
             )
         });
         curve::draw(

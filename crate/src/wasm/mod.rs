@@ -9,9 +9,13 @@
 //! const sim = new Simulator();        // the paper's parameters (13)–(14), ω = 0.1
 //! sim.set_params({ mu: 2, lambda: 100, initial: { v1: 0.05 } }); // missing fields: defaults;
 //!                                     //   unknown fields and wrong types are refused by name
-//! sim.set_settings({ model: 'penalty', dt: null });   // 'penalty' | 'clutch'; dt null = automatic
+//! sim.set_settings({ model: 'penalty', method: 'newmark', dt: null }); // model 'penalty' |
+//!                                     //   'clutch'; method 'newmark' | 'exact'; dt null = automatic
 //! sim.set_omega(0.1);
 //! sim.set_overlay(true);              // also compute the other model (ideal clutch) alongside
+//! sim.set_comparison('method');       // or the other method: 'none' | 'model' | 'method'
+//! sim.exact_characteristics();        // the exact method's at the current state (for
+//!                                     //   Newmark's error), after characteristics()
 //! sim.params(); sim.settings(); sim.omega();          // the values in effect, as plain objects
 //! const s = sim.run_history(628.3, 4000);  // t_end, max samples → { dt, stride, samples, t_end,
 //!                                          //   chatter_bound, dt_exceeds_chatter_bound }
@@ -42,10 +46,11 @@ pub use sweep::sweep_packed;
 
 use wasm_bindgen::prelude::*;
 
-use crate::{characteristics_from, check_omega, history, Characteristics, History, Model};
+use crate::{characteristics_from, check_omega, history, Characteristics, History, Method, Model};
 use crate::{Params, Settings};
 use convert::{
-    characteristics_object, js_error, pack_history, read_params, read_settings, steady_orbit, to_js,
+    characteristics_object, js_error, js_message, pack_history, read_params, read_settings,
+    steady_orbit, to_js,
 };
 
 thread_local! {
@@ -78,13 +83,26 @@ pub struct Simulator {
     params: Params,
     settings: Settings,
     omega: f64,
-    overlay: bool,
+    comparison: Comparison,
     history: Option<History>,
     overlay_history: Option<History>,
     characteristics: Option<Characteristics>,
     overlay_characteristics: Option<Characteristics>,
+    /// The exact method's characteristics at the current state, once asked for.
+    exact: Option<Characteristics>,
     orbit: Option<History>,
     overlay_orbit: Option<History>,
+}
+
+/// What is computed beside the run itself, for overlaid charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Comparison {
+    /// Nothing.
+    None,
+    /// The other model (the ideal clutch beside the penalty model, or the reverse).
+    Model,
+    /// The other method (exact beside Newmark, or the reverse).
+    Method,
 }
 
 impl Default for Simulator {
@@ -94,16 +112,28 @@ impl Default for Simulator {
 }
 
 impl Simulator {
-    /// The settings of the overlaid model: the same numerics, the other model.
+    /// The settings of the overlaid run: the other model, or the other method.
     fn overlay_settings(&self) -> Settings {
-        let model = match self.settings.model {
-            Model::Penalty => Model::Clutch,
-            Model::Clutch => Model::Penalty,
-        };
-        Settings {
-            model,
-            ..self.settings
+        let mut s = self.settings;
+        match self.comparison {
+            Comparison::Method => {
+                s.method = match s.method {
+                    Method::Newmark => Method::Exact,
+                    Method::Exact => Method::Newmark,
+                };
+            }
+            _ => {
+                s.model = match s.model {
+                    Model::Penalty => Model::Clutch,
+                    Model::Clutch => Model::Penalty,
+                };
+            }
         }
+        s
+    }
+
+    fn overlay(&self) -> bool {
+        self.comparison != Comparison::None
     }
 
     /// Forgets results computed with older inputs.
@@ -112,6 +142,7 @@ impl Simulator {
         self.overlay_history = None;
         self.characteristics = None;
         self.overlay_characteristics = None;
+        self.exact = None;
         self.orbit = None;
         self.overlay_orbit = None;
     }
@@ -127,11 +158,12 @@ impl Simulator {
             params: Params::default(),
             settings: Settings::default(),
             omega: 0.1,
-            overlay: false,
+            comparison: Comparison::None,
             history: None,
             overlay_history: None,
             characteristics: None,
             overlay_characteristics: None,
+            exact: None,
             orbit: None,
             overlay_orbit: None,
         }
@@ -185,10 +217,53 @@ impl Simulator {
     }
 
     /// Whether to compute the other model (the ideal clutch beside the penalty model, or the
-    /// reverse) alongside, for overlaid charts.
+    /// reverse) alongside, for overlaid charts; `set_comparison('model')` by another name.
     pub fn set_overlay(&mut self, on: bool) {
-        self.overlay = on;
+        self.comparison = if on {
+            Comparison::Model
+        } else {
+            Comparison::None
+        };
         self.invalidate();
+    }
+
+    /// What to compute alongside the run for overlaid charts: "none", "model" (the other
+    /// model) or "method" (the other method: the exact motion beside Newmark's, or the
+    /// reverse).
+    pub fn set_comparison(&mut self, kind: &str) -> Result<(), JsValue> {
+        self.comparison = match kind {
+            "none" => Comparison::None,
+            "model" => Comparison::Model,
+            "method" => Comparison::Method,
+            other => {
+                return Err(js_message(&format!(
+                    "comparison must be one of \"none\", \"model\", \"method\", got {other:?}"
+                )))
+            }
+        };
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The characteristics at the current state computed exactly (the exact method, the same
+    /// model), to measure Newmark's error against: `undefined` before `characteristics()`.
+    /// Computed on the first call after each `characteristics()` and kept.
+    pub fn exact_characteristics(&mut self) -> Result<JsValue, JsValue> {
+        if self.characteristics.is_none() {
+            return Ok(JsValue::UNDEFINED);
+        }
+        if self.exact.is_none() {
+            let s = Settings {
+                method: Method::Exact,
+                ..self.settings
+            };
+            let (c, _) =
+                characteristics_from(&self.params, self.omega, &s, None).map_err(js_error)?;
+            self.exact = Some(c);
+        }
+        self.exact
+            .as_ref()
+            .map_or(Ok(JsValue::UNDEFINED), characteristics_object)
     }
 
     /// Integrates from the initial conditions to `t_end`, keeping about `max_samples` samples,
@@ -197,7 +272,7 @@ impl Simulator {
     pub fn run_history(&mut self, t_end: f64, max_samples: usize) -> Result<JsValue, JsValue> {
         let h = history(&self.params, self.omega, &self.settings, t_end, max_samples)
             .map_err(js_error)?;
-        let o = if self.overlay {
+        let o = if self.overlay() {
             let s = self.overlay_settings();
             Some(history(&self.params, self.omega, &s, t_end, max_samples).map_err(js_error)?)
         } else {
@@ -235,7 +310,7 @@ impl Simulator {
     pub fn characteristics(&mut self) -> Result<JsValue, JsValue> {
         let (c, warm) = characteristics_from(&self.params, self.omega, &self.settings, None)
             .map_err(js_error)?;
-        let o = if self.overlay {
+        let o = if self.overlay() {
             let s = self.overlay_settings();
             Some(characteristics_from(&self.params, self.omega, &s, None).map_err(js_error)?)
         } else {
@@ -249,6 +324,7 @@ impl Simulator {
         });
         self.characteristics = Some(c);
         self.overlay_characteristics = o.map(|(c, _)| c);
+        self.exact = (self.settings.method == Method::Exact).then_some(c);
         characteristics_object(&c)
     }
 

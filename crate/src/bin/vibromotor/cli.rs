@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use vibromotor::{
-    characteristics, history, Characteristics, Grid, Initial, Model, Params, Settings,
+    characteristics, history, Characteristics, Grid, Initial, Method, Model, Params, Settings,
 };
 
 /// Exit code for invalid arguments, as for clap's own usage errors.
@@ -110,6 +110,15 @@ struct System {
     /// Coupling model.
     #[arg(long, value_enum, default_value = "penalty")]
     model: ModelArg,
+    /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision).
+    #[arg(long, value_enum, default_value = "newmark")]
+    method: MethodArg,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodArg {
+    Newmark,
+    Exact,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -157,8 +166,13 @@ impl System {
             ModelArg::Penalty => Model::Penalty,
             ModelArg::Clutch => Model::Clutch,
         };
+        let method = match self.method {
+            MethodArg::Newmark => Method::Newmark,
+            MethodArg::Exact => Method::Exact,
+        };
         Settings {
             model,
+            method,
             dt: self.dt,
             periods: self.periods,
             ..Settings::default()

@@ -1,0 +1,437 @@
+//! The exact, dt-free integrator: the paper's model (or the ideal clutch) solved without a
+//! time step. Within each coupling mode the equations are linear with harmonic forcing, so the
+//! motion from any state is an exponential polynomial known in closed form (`exact/modes.rs`);
+//! the instants the mode changes are located on that exact motion to rounding
+//! (`exact/piece.rs`), and the characteristics' integrals are taken in closed form over each
+//! piece. The penalty coupling's vector field is continuous where it switches (its force
+//! λ(du1/dt − du2/dt) vanishes there), so the period map's Jacobian is the product of the
+//! pieces' transition matrices; the clutch adds a saltation matrix where it locks (the
+//! accelerations jump there). Newton's method on the period map then converges quadratically.
+//!
+//! The grid of the [`Integrator`] interface is only where states are reported: a step may hold
+//! any number of switches. The characteristics use one step per period; a history asks for as
+//! many as it has samples. The work is counted in evaluations of the exact motion.
+
+mod expoly;
+mod modes;
+mod piece;
+
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+
+use super::integrals::Integrals;
+use super::integrator::{Integrator, Jump, Point, Record};
+use crate::model::error::Error;
+use crate::model::params::{check, Params};
+use crate::model::settings::{check_omega, Model, Settings};
+use modes::{Kind, Mode};
+use piece::Piece;
+
+/// The steady-state tolerance the exact integrator iterates to at least. Newton converges
+/// quadratically, so one more period takes the orbit from here to rounding: below it the
+/// search goes on while the change still falls (to less than [`STALL`] of the period
+/// before's) and is above [`FLOOR`], and stops where rounding stops it falling.
+const TOLERANCE: f64 = 1e-12;
+
+/// A change below this is at rounding: done.
+const FLOOR: f64 = 1e-14;
+
+/// A change that falls by less than this factor in a period has reached rounding.
+const STALL: f64 = 0.5;
+
+/// The most switches handled within one step of the grid; past that the step ends in its
+/// current mode (only a grazing or chattering contact could ask for more).
+const MAX_SWITCHES_PER_STEP: usize = 64;
+
+/// A state of the exact integrator: time, displacements, velocities and the coupling mode
+/// (an index into the integrator's two modes: 0 free, 1 coupled).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ExactState {
+    t: f64,
+    u1: f64,
+    u2: f64,
+    v1: f64,
+    v2: f64,
+    coupled: bool,
+}
+
+/// The exact integrator of the penalty model or the ideal clutch at one ω.
+#[derive(Debug, Clone)]
+pub(crate) struct Exact {
+    params: Params,
+    omega: f64,
+    steps: u64,
+    dt: f64,
+    /// The free mode and the coupled one (penalty engaged, or clutch locked).
+    modes: [Mode; 2],
+}
+
+/// The period map's Jacobian on (u1, v1, v2), accumulated over a period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Jacobian(Matrix3<f64>);
+
+impl Default for Jacobian {
+    fn default() -> Self {
+        Jacobian(Matrix3::identity())
+    }
+}
+
+impl Record for Jacobian {
+    fn clear(&mut self) {
+        self.0 = Matrix3::identity();
+    }
+}
+
+impl Exact {
+    /// Validates the input and solves both modes for this ω. The grid has `steps` per period
+    /// from the settings' dt when one is given (T/dt rounded up), else one step per period.
+    pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
+        params.validate()?;
+        check_omega(omega)?;
+        settings.validate()?;
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let steps = match settings.dt {
+            Some(dt) => {
+                check("dt", dt, 0.0, true)?;
+                settings.steps_per_period(params, omega)?
+            }
+            None => 1,
+        };
+        let coupled = match settings.model {
+            Model::Penalty => modes::engaged(params, omega)?,
+            Model::Clutch => modes::locked(params, omega)?,
+        };
+        Ok(Self {
+            params: *params,
+            omega,
+            steps,
+            dt: period / steps as f64,
+            modes: [modes::free(params, omega)?, coupled],
+        })
+    }
+
+    fn mode(&self, s: &ExactState) -> &Mode {
+        &self.modes[usize::from(s.coupled)]
+    }
+
+    fn clutch(&self) -> bool {
+        self.modes[1].kind == Kind::Locked
+    }
+
+    /// The contact force mass 1 would exert on mass 2 if the masses moved together at `s`:
+    /// μ(a1 − a2)/(1 + μ) from the free accelerations (see `modes::locked`).
+    fn contact_force(&self, s: &ExactState) -> f64 {
+        let p = &self.params;
+        let (a1, a2) = self.free_accelerations(s);
+        p.mu * (a1 - a2) / (1.0 + p.mu)
+    }
+
+    /// The accelerations of the free masses at `s`.
+    fn free_accelerations(&self, s: &ExactState) -> (f64, f64) {
+        let p = &self.params;
+        let load = p.a * crate::math::sin(self.omega * s.t);
+        (
+            load - p.h1 * s.v1 - p.n1 * p.n1 * s.u1,
+            (p.f2 - p.h2 * s.v2) / p.mu,
+        )
+    }
+
+    /// Puts the masses together as a perfectly plastic contact that conserves momentum.
+    fn lock(&self, s: &mut ExactState) {
+        let v = (s.v1 + self.params.mu * s.v2) / (1.0 + self.params.mu);
+        (s.v1, s.v2, s.coupled) = (v, v, true);
+    }
+
+    /// Whether a state is consistent with its mode: for the clutch, free masses are not
+    /// approaching (v1 ≤ v2) and locked ones push (contact force ≥ 0).
+    fn consistent(&self, s: &ExactState) -> bool {
+        if !self.clutch() {
+            return true;
+        }
+        if s.coupled {
+            s.v1 == s.v2 && self.contact_force(s) >= 0.0
+        } else {
+            s.v1 <= s.v2
+        }
+    }
+
+    /// Crosses the switch at `s`: the other mode, with the clutch's locking projection; and
+    /// the saltation matrix the switch contributes to the period map's Jacobian.
+    fn switch(&self, s: &mut ExactState) -> Matrix3<f64> {
+        if !self.clutch() || s.coupled {
+            // The penalty field is continuous at w = 0, and so is the clutch's at release
+            // (the contact force is zero there): the perturbations pass unchanged.
+            s.coupled = !s.coupled;
+            return Matrix3::identity();
+        }
+        // Locking where w = v1 − v2 reaches zero: S = I + (f₊ − f₋)nᵀ/(n·f₋), n = ∇w.
+        let (a1, a2) = self.free_accelerations(s);
+        self.lock(s);
+        let p = &self.params;
+        let a = (p.mu * a2 + a1) / (1.0 + p.mu);
+        let before = Vector3::new(s.v1, a1, a2);
+        let after = Vector3::new(s.v1, a, a);
+        let n = Vector3::new(0.0, 1.0, -1.0);
+        let rate = a1 - a2;
+        if rate > 0.0 {
+            Matrix3::identity() + (after - before) * n.transpose() / rate
+        } else {
+            Matrix3::identity()
+        }
+    }
+
+    /// Advances `s` by `span` exactly, adding the integrals to `sums` and the Jacobian of the
+    /// motion to `jacobian` when given.
+    fn advance_by(
+        &self,
+        s: &mut ExactState,
+        span: f64,
+        sums: &mut Integrals,
+        mut jacobian: Option<&mut Matrix3<f64>>,
+    ) {
+        let end = s.t + span;
+        for switches in 0..=MAX_SWITCHES_PER_STEP {
+            let left = end - s.t;
+            if left <= 0.0 {
+                break;
+            }
+            let mode = self.mode(s);
+            let piece = Piece::new(mode, s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
+            sums.steps += 1;
+            let root = if switches < MAX_SWITCHES_PER_STEP {
+                piece.first_crossing(left, &mut sums.steps)
+            } else {
+                None
+            };
+            let tau = root.unwrap_or(left);
+            let [v1_sin, v1_sq, v2_sq, w_sq] = piece.integrals(tau, self.omega);
+            sums.v1_sin += v1_sin;
+            sums.v1_sq += v1_sq;
+            sums.v2_sq += v2_sq;
+            if mode.kind == Kind::Engaged {
+                sums.w_sq_engaged += w_sq;
+            }
+            if mode.kind != Kind::Free {
+                sums.engaged_time += tau;
+            }
+            if let Some(j) = jacobian.as_deref_mut() {
+                *j = piece.jacobian(tau) * *j;
+            }
+            let [u1, u2, v1, v2] = piece.state(tau);
+            (s.u1, s.u2, s.v1, s.v2) = (u1, u2, v1, v2);
+            s.t = if root.is_some() { s.t + tau } else { end };
+            if root.is_some() {
+                sums.switches += 1;
+                let saltation = self.switch(s);
+                if let Some(j) = jacobian.as_deref_mut() {
+                    *j = saltation * *j;
+                }
+            }
+        }
+        s.t = end;
+    }
+}
+
+impl Integrator for Exact {
+    type State = ExactState;
+    type Record = Jacobian;
+
+    fn params(&self) -> &Params {
+        &self.params
+    }
+
+    fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    fn steps_per_period(&self) -> u64 {
+        self.steps
+    }
+
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    fn time_step(&self) -> Option<f64> {
+        None
+    }
+
+    fn chatter_bound(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    fn settled(&self, change: f64, last: f64, tolerance: f64) -> bool {
+        change <= tolerance.min(TOLERANCE) && (change <= FLOOR || change > STALL * last)
+    }
+
+    fn start(&self, p: Point) -> ExactState {
+        let mut s = ExactState {
+            t: p.t,
+            u1: p.u1,
+            u2: p.u2,
+            v1: p.v1,
+            v2: p.v2,
+            coupled: p.v1 > p.v2,
+        };
+        if self.clutch() && s.coupled {
+            self.lock(&mut s);
+            if self.contact_force(&s) < 0.0 {
+                s.coupled = false;
+            }
+        }
+        s
+    }
+
+    fn point(&self, s: &ExactState) -> Point {
+        Point {
+            t: s.t,
+            u1: s.u1,
+            u2: s.u2,
+            v1: s.v1,
+            v2: s.v2,
+        }
+    }
+
+    fn engaged(&self, s: &ExactState) -> bool {
+        s.coupled
+    }
+
+    fn advance(
+        &self,
+        s: &mut ExactState,
+        steps: u64,
+        sums: &mut Integrals,
+        record: Option<&mut Jacobian>,
+    ) {
+        let start = s.t;
+        let mut jacobian = record.map(|r| &mut r.0);
+        for k in 1..=steps {
+            // Each step ends on the grid, so the times carry no accumulated rounding.
+            let end = start + k as f64 * self.dt;
+            let span = end - s.t;
+            self.advance_by(s, span, sums, jacobian.as_deref_mut());
+            s.t = end;
+        }
+    }
+
+    fn end_period(&self, s: &mut ExactState, t_end: f64) {
+        s.t = t_end;
+    }
+
+    fn jump_cost(&self) -> u32 {
+        0
+    }
+
+    fn jump(&self, before: &ExactState, after: &mut ExactState, record: &Jacobian) -> Jump {
+        let done = Jump::Done {
+            extra_periods: 0,
+            extra_steps: 0,
+        };
+        if before.coupled != after.coupled {
+            return Jump::Skipped {
+                extra_periods: 0,
+                extra_steps: 0,
+            };
+        }
+        let j = record.0;
+        let mut next = *after;
+        if self.clutch() && after.coupled {
+            // On the locked manifold the coordinates are (u1, v): v1 = v2 = v.
+            let mu = self.params.mu;
+            let embed = nalgebra::Matrix3x2::new(1.0, 0.0, 0.0, 1.0, 0.0, 1.0);
+            let project =
+                nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, 1.0 / (1.0 + mu), mu / (1.0 + mu));
+            let j2 = project * j * embed;
+            let x0 = Vector2::new(before.u1, before.v1);
+            let x1 = Vector2::new(after.u1, after.v1);
+            let Some(d) = (j2 - Matrix2::identity()).lu().solve(&(x1 - x0)) else {
+                return Jump::Impossible;
+            };
+            let x = x0 - d;
+            (next.u1, next.v1, next.v2) = (x[0], x[1], x[1]);
+        } else {
+            let x0 = Vector3::new(before.u1, before.v1, before.v2);
+            let x1 = Vector3::new(after.u1, after.v1, after.v2);
+            let Some(d) = (j - Matrix3::identity()).lu().solve(&(x1 - x0)) else {
+                return Jump::Impossible;
+            };
+            let x = x0 - d;
+            (next.u1, next.v1, next.v2) = (x[0], x[1], x[2]);
+            if !self.clutch() {
+                next.coupled = next.v1 > next.v2;
+            }
+        }
+        if ![next.u1, next.v1, next.v2].iter().all(|v| v.is_finite()) {
+            return Jump::Impossible;
+        }
+        if !self.consistent(&next) {
+            // Outside its mode (the fixed point of this mode sequence lies past a switch): the
+            // jump costs nothing, so try again after the next period rather than give up.
+            return Jump::Skipped {
+                extra_periods: 0,
+                extra_steps: 0,
+            };
+        }
+        *after = next;
+        done
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::known::paper;
+
+    /// The recorded Jacobian of the period map against central differences of the map itself.
+    fn jacobian_error(model: Model, omega: f64) -> f64 {
+        let s = Settings {
+            model,
+            method: crate::model::settings::Method::Exact,
+            ..Settings::default()
+        };
+        let exact = Exact::new(&paper(), omega, &s).unwrap();
+        let mut x = exact.initial();
+        for _ in 0..40 {
+            exact.period(&mut x, &mut Integrals::default(), None);
+        }
+        let mut j = Jacobian::default();
+        exact.period(&mut x.clone(), &mut Integrals::default(), Some(&mut j));
+        let map = |d: [f64; 3]| {
+            let mut y = exact.start(Point {
+                t: x.t,
+                u1: x.u1 + d[0],
+                u2: x.u2,
+                v1: x.v1 + d[1],
+                v2: x.v2 + d[2],
+            });
+            exact.period(&mut y, &mut Integrals::default(), None);
+            [y.u1, y.v1, y.v2]
+        };
+        let mut worst = 0.0f64;
+        for col in 0..3 {
+            let eps = 1e-6;
+            let mut d = [0.0; 3];
+            d[col] = eps;
+            let plus = map(d);
+            d[col] = -eps;
+            let minus = map(d);
+            for row in 0..3 {
+                let fd = (plus[row] - minus[row]) / (2.0 * eps);
+                worst = worst.max((fd - j.0[(row, col)]).abs() / (1.0 + j.0[(row, col)].abs()));
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn the_recorded_jacobian_is_the_period_maps_derivative() {
+        for omega in [0.5, 1.0, 3.0] {
+            // The penalty field is continuous at its switches: the product of the pieces'
+            // transition matrices is the whole derivative.
+            let e = jacobian_error(Model::Penalty, omega);
+            assert!(e < 1e-6, "penalty, ω = {omega}: off by {e:e}");
+        }
+        // The clutch's boundary state is free at ω = 3: its locks add saltation matrices.
+        let e = jacobian_error(Model::Clutch, 3.0);
+        assert!(e < 1e-6, "clutch: off by {e:e}");
+    }
+}

@@ -1,0 +1,624 @@
+//! The exact solution of each coupling mode, built once per mode and frequency.
+//!
+//! Within a mode the equations are linear with the harmonic load a·sin ωt and the constant f2,
+//! so the motion from any state at any instant t₀ is a fixed exponential polynomial in
+//! σ = t − t₀ whose coefficients are linear in that state and in Z = e^{iωt₀}. Each mode is
+//! split into blocks of one or two coordinates, each solved by divided differences
+//! (`expoly.rs`): mass 1's oscillator and mass 2's relaxation while free, the pair moving as one
+//! body while locked, and while the penalty coupling acts, its fast relative motion taken out
+//! exactly as one exponential (the left eigenvector of the mode's matrix, in the coordinates
+//! u1, V = (v1 + μv2)/(1 + μ), w = v1 − v2, where λ appears only in w's own rate) and the slow
+//! remainder as a two-coordinate block. So a stiff λ (1e9) costs nothing and loses nothing: its
+//! exponential is exact and never mixed into the slow part's arithmetic.
+//!
+//! A mode is stored as, for each output (u1, u2, v1, v2, w and the switching function g), its
+//! response to each of the mode's coordinates, to the harmonic input (times Z, real part) and to
+//! the constant input, all as coefficient vectors over one basis of terms σᵏe^{νσ}.
+
+use super::expoly::{ExpPoly, NodeSet, Nodes, C64};
+use crate::model::error::Error;
+use crate::model::params::Params;
+
+/// Output indices.
+pub(crate) const U1: usize = 0;
+pub(crate) const U2: usize = 1;
+pub(crate) const V1: usize = 2;
+pub(crate) const V2: usize = 3;
+pub(crate) const W: usize = 4;
+/// The switching function: the mode is left where it turns negative.
+pub(crate) const G: usize = 5;
+pub(crate) const OUTPUTS: usize = 6;
+
+/// Source slots: the mode's coordinates (at most four), the harmonic input and the constant.
+pub(crate) const HARM: usize = 4;
+pub(crate) const CONST: usize = 5;
+pub(crate) const SOURCES: usize = 6;
+
+/// The most exponents and basis terms a mode may have (the hot loops keep them on the stack).
+/// A mode has at most seven exponents; only confluent ones have powers of σ beyond the first.
+pub(crate) const MAX_NODES: usize = 12;
+pub(crate) const MAX_TERMS: usize = 48;
+
+/// The coupling modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Kind {
+    /// The masses move apart (penalty model with du1/dt ≤ du2/dt, or the clutch released).
+    Free,
+    /// The penalty damper acts (du1/dt > du2/dt).
+    Engaged,
+    /// The ideal clutch holds the masses together.
+    Locked,
+}
+
+/// A coefficient for each source slot.
+type Sources = [C64; SOURCES];
+
+const ZERO: C64 = C64::new(0.0, 0.0);
+
+fn source(slot: usize, c: C64) -> Sources {
+    let mut s = [ZERO; SOURCES];
+    s[slot] = c;
+    s
+}
+
+fn re(x: f64) -> C64 {
+    C64::new(x, 0.0)
+}
+
+/// A signal of σ: a sum of divided differences e[S](σ), each times a combination of sources.
+#[derive(Debug, Clone, Default)]
+struct Signal {
+    parts: Vec<(Sources, NodeSet)>,
+}
+
+impl Signal {
+    fn part(sources: Sources, nodes: &[usize]) -> Self {
+        Self {
+            parts: vec![(sources, NodeSet::of(nodes))],
+        }
+    }
+
+    fn plus(mut self, other: &Signal, scale: C64) -> Self {
+        for (s, n) in &other.parts {
+            self.parts.push((s.map(|c| c * scale), *n));
+        }
+        self
+    }
+
+    /// ∫₀^σ: every divided difference gains the node 0.
+    fn integral(&self, zero: usize) -> Self {
+        self.through(zero)
+    }
+
+    /// The response of y' = x·y + (this signal), y(0) = 0: convolution with e^{xσ} adds x.
+    fn through(&self, x: usize) -> Self {
+        let mut out = self.clone();
+        for (_, n) in &mut out.parts {
+            *n = n.with(x);
+        }
+        out
+    }
+}
+
+/// A two-coordinate block y' = M y + u(σ), solved by Putzer's formula: the propagator is
+/// e[r₁]·I + e[r₁, r₂]·(M − r₁I), and the response to an input e[S] adds r₁ (and r₂) to its
+/// nodes. `y0` are the initial values as combinations of sources, `u` the inputs.
+fn block2(
+    m: [[f64; 2]; 2],
+    roots: [usize; 2],
+    r1: C64,
+    y0: [Sources; 2],
+    u: [&Signal; 2],
+) -> [Signal; 2] {
+    let shifted = [
+        [re(m[0][0]) - r1, re(m[0][1])],
+        [re(m[1][0]), re(m[1][1]) - r1],
+    ];
+    let mut out = [Signal::default(), Signal::default()];
+    for (i, out_i) in out.iter_mut().enumerate() {
+        for j in 0..2 {
+            // The initial value: e[r₁]·δᵢⱼ + e[r₁, r₂]·(M − r₁I)ᵢⱼ.
+            if i == j {
+                out_i.parts.push((y0[j], NodeSet::of(&roots[..1])));
+            }
+            let scaled = y0[j].map(|c| c * shifted[i][j]);
+            out_i.parts.push((scaled, NodeSet::of(&roots)));
+            // The inputs, convolved with the propagator.
+            for (s, n) in &u[j].parts {
+                let first = n.with(roots[0]);
+                let second = first.with(roots[1]);
+                if i == j {
+                    out_i.parts.push((*s, first));
+                }
+                out_i.parts.push((s.map(|c| c * shifted[i][j]), second));
+            }
+        }
+    }
+    out
+}
+
+/// The roots of x² − trace·x + det, the larger in magnitude first and the other from Vieta's
+/// product, so that neither loses digits.
+fn quadratic_roots(trace: f64, det: f64) -> [C64; 2] {
+    let disc = trace * trace - 4.0 * det;
+    if disc >= 0.0 {
+        let s = disc.sqrt();
+        let big = 0.5 * (trace + if trace >= 0.0 { s } else { -s });
+        if big == 0.0 {
+            return [re(0.0), re(0.0)];
+        }
+        [re(big), re(det / big)]
+    } else {
+        let im = 0.5 * (-disc).sqrt();
+        [C64::new(0.5 * trace, im), C64::new(0.5 * trace, -im)]
+    }
+}
+
+/// The real roots of x³ + c2x² + c1x + c0 (all coefficients ≥ 0, so every real root is ≤ 0)
+/// and the complex ones, each polished by Newton's method on the cubic itself, whose
+/// coefficients are sums of positive terms and so accurate even when λ is huge.
+fn cubic_roots(c2: f64, c1: f64, c0: f64) -> [C64; 3] {
+    let p = |x: C64| ((x + c2) * x + c1) * x + c0;
+    let dp = |x: C64| (3.0 * x + 2.0 * c2) * x + c1;
+    // A real root by bisection on [−(1 + max cᵢ), 0]: p(0) = c0 ≥ 0 and p is negative there.
+    let (mut lo, mut hi) = (-(1.0 + c2.max(c1).max(c0)), 0.0f64);
+    let pr = |x: f64| ((x + c2) * x + c1) * x + c0;
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if pr(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let r = if pr(hi) == 0.0 { hi } else { 0.5 * (lo + hi) };
+    // Deflate: (x − r)(x² + bx + c); b and c from whichever relations avoid cancellation.
+    let (b, c) = if r == 0.0 {
+        (c2, c1)
+    } else if r.abs() > 0.5 * c2 {
+        let c = -c0 / r;
+        ((c - c1) / r, c)
+    } else {
+        let b = c2 + r;
+        (b, -c0 / r)
+    };
+    let [q1, q2] = quadratic_roots(-b, c);
+    let mut roots = [re(r), q1, q2];
+    for x in &mut roots {
+        for _ in 0..3 {
+            let d = dp(*x);
+            if d.norm() == 0.0 {
+                break;
+            }
+            let next = *x - p(*x) / d;
+            if !(next.re.is_finite() && next.im.is_finite()) {
+                break;
+            }
+            *x = next;
+        }
+    }
+    // Conjugate pairs stay exactly conjugate after polishing.
+    if roots[1].im != 0.0 {
+        roots[2] = roots[1].conj();
+    }
+    roots
+}
+
+/// One mode, solved: the basis of terms, and each output's response to each source.
+#[derive(Debug, Clone)]
+pub(crate) struct Mode {
+    pub(crate) kind: Kind,
+    pub(crate) nodes: Nodes,
+    /// The basis: (node, power of σ).
+    pub(crate) basis: Vec<(usize, usize)>,
+    /// The index of each term's complex conjugate in the basis.
+    pub(crate) conj: Vec<usize>,
+    /// `response[o][s]`: output o's coefficients over the basis for source slot s.
+    pub(crate) response: [[Vec<C64>; SOURCES]; OUTPUTS],
+    /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
+    /// Re(Z·harmonic) + constant.
+    pub(crate) coordinates: [([f64; 4], C64, f64); 4],
+    /// The basis terms the velocities (v1, v2, w) use, the only ones the quadratic integrals
+    /// need.
+    pub(crate) velocity_terms: Vec<usize>,
+    /// For each node, the index of its complex conjugate.
+    conj_node: Vec<usize>,
+    /// The longest step at which the switching function is sampled to bracket its roots.
+    pub(crate) scan: f64,
+}
+
+impl Mode {
+    /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.
+    pub(crate) fn exps(&self, sigma: f64) -> [C64; MAX_NODES] {
+        let mut out = [C64::new(1.0, 0.0); MAX_NODES];
+        for (i, &c) in self.conj_node.iter().enumerate() {
+            let nu = self.nodes.get(i);
+            out[i] = if c < i {
+                out[c].conj()
+            } else if nu == C64::new(0.0, 0.0) {
+                C64::new(1.0, 0.0)
+            } else {
+                super::expoly::cexp(nu * sigma)
+            };
+        }
+        out
+    }
+}
+
+/// Collects the signals of a mode and turns them into a [`Mode`].
+struct Builder {
+    nodes: Nodes,
+    zero: usize,
+    omega_node: usize,
+    outputs: [Signal; OUTPUTS],
+}
+
+impl Builder {
+    fn new(omega: f64) -> Self {
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let mut nodes = Nodes::new(period);
+        let zero = nodes.index(re(0.0));
+        let omega_node = nodes.index(C64::new(0.0, omega));
+        nodes.index(C64::new(0.0, -omega));
+        Self {
+            nodes,
+            zero,
+            omega_node,
+            outputs: Default::default(),
+        }
+    }
+
+    /// The signal that is the value of coordinate `j` held constant.
+    fn held(&self, j: usize) -> Signal {
+        Signal::part(source(j, re(1.0)), &[self.zero])
+    }
+
+    /// Re(Z·c·e^{iωσ}): a harmonic signal of complex amplitude c.
+    fn harmonic(&self, c: C64) -> Signal {
+        Signal::part(source(HARM, c), &[self.omega_node])
+    }
+
+    /// A constant signal.
+    fn constant(&self, c: f64) -> Signal {
+        Signal::part(source(CONST, re(c)), &[self.zero])
+    }
+
+    /// Adds a node and its conjugate, returning the node's index.
+    fn node(&mut self, nu: C64) -> usize {
+        self.nodes.index(nu.conj());
+        self.nodes.index(nu)
+    }
+
+    fn finish(
+        self,
+        kind: Kind,
+        coordinates: [([f64; 4], C64, f64); 4],
+        params: &Params,
+        omega: f64,
+    ) -> Result<Mode, Error> {
+        // Each output as a sum over distinct node sets of their divided difference times a
+        // combination of sources (the signals repeat node sets many times over).
+        let mut memo: Vec<(NodeSet, ExpPoly)> = Vec::new();
+        let mut polys: Vec<Vec<(Sources, usize)>> = Vec::new();
+        for signal in &self.outputs {
+            let mut merged: Vec<(NodeSet, Sources)> = Vec::new();
+            for (s, n) in &signal.parts {
+                match merged.iter_mut().find(|(m, _)| m == n) {
+                    Some((_, acc)) => acc.iter_mut().zip(s).for_each(|(a, b)| *a += *b),
+                    None => merged.push((*n, *s)),
+                }
+            }
+            polys.push(
+                merged
+                    .into_iter()
+                    .map(|(n, s)| (s, self.nodes.divided_difference(n, &mut memo)))
+                    .collect(),
+            );
+        }
+        // The basis: every term that occurs, and its conjugate.
+        let mut basis: Vec<(usize, usize)> = Vec::new();
+        let add = |b: &mut Vec<(usize, usize)>, t: (usize, usize)| {
+            if !b.contains(&t) {
+                b.push(t);
+            }
+        };
+        for list in &polys {
+            for (_, p) in list {
+                for t in &memo[*p].1.terms {
+                    add(&mut basis, (t.node, t.k));
+                }
+            }
+        }
+        let conj_node = |i: usize| -> usize {
+            let target = self.nodes.get(i).conj();
+            (0..self.nodes.len())
+                .find(|&j| self.nodes.get(j) == target)
+                .unwrap_or(i)
+        };
+        for i in 0..basis.len() {
+            let (n, k) = basis[i];
+            add(&mut basis, (conj_node(n), k));
+        }
+        let conj: Vec<usize> = basis
+            .iter()
+            .map(|&(n, k)| {
+                basis
+                    .iter()
+                    .position(|&t| t == (conj_node(n), k))
+                    .unwrap_or(0)
+            })
+            .collect();
+        let zeros = || vec![ZERO; basis.len()];
+        let mut response: [[Vec<C64>; SOURCES]; OUTPUTS] =
+            std::array::from_fn(|_| std::array::from_fn(|_| zeros()));
+        for (o, list) in polys.iter().enumerate() {
+            for (s, p) in list {
+                for t in &memo[*p].1.terms {
+                    let b = basis.iter().position(|&x| x == (t.node, t.k)).unwrap_or(0);
+                    for (slot, c) in s.iter().enumerate() {
+                        if *c != ZERO {
+                            response[o][slot][b] += *c * t.c;
+                        }
+                    }
+                }
+            }
+        }
+        let velocity_terms = (0..basis.len())
+            .filter(|&t| {
+                [V1, V2, W]
+                    .iter()
+                    .any(|&o| response[o].iter().any(|r| r[t] != ZERO))
+            })
+            .flat_map(|t| [t, conj[t]])
+            .fold(Vec::new(), |mut v, t| {
+                if !v.contains(&t) {
+                    v.push(t);
+                }
+                v
+            });
+        let conj_node: Vec<usize> = (0..self.nodes.len()).map(conj_node).collect();
+        // Sample the switching function at most every half radian of its fastest oscillation,
+        // and sixteen times a period of the load.
+        let fastest = (0..self.nodes.len())
+            .map(|i| self.nodes.get(i).im.abs())
+            .fold(omega, f64::max)
+            .max(params.n1);
+        let scan = (0.5 / fastest).min(2.0 * std::f64::consts::PI / omega / 16.0);
+        if basis.len() > MAX_TERMS || self.nodes.len() > MAX_NODES {
+            return Err(Error::ExactUnsupported {
+                what: "too many coinciding exponents",
+            });
+        }
+        Ok(Mode {
+            kind,
+            nodes: self.nodes,
+            basis,
+            conj,
+            response,
+            coordinates,
+            velocity_terms,
+            conj_node,
+            scan,
+        })
+    }
+}
+
+/// The refusal where the penalty coupling's fast motion cannot be split off.
+const NOT_SEPARABLE: Error = Error::ExactUnsupported {
+    what: "the coupled modes nearly coincide",
+};
+
+/// Coordinate rows picking u1, u2, v1, v2 from a state.
+const PICK: [[f64; 4]; 4] = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+fn plain(row: [f64; 4]) -> ([f64; 4], C64, f64) {
+    (row, ZERO, 0.0)
+}
+
+/// The free mode: mass 1 an oscillator under a·sin ωt, mass 2 relaxing under f2; coordinates
+/// (u1, u2, v1, v2); left where v1 − v2 turns positive.
+pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
+    let mut b = Builder::new(omega);
+    let k = p.n1 * p.n1;
+    let [r1, r2] = quadratic_roots(-p.h1, k);
+    let roots = [b.node(r1), b.node(r2)];
+    let force = b.harmonic(C64::new(0.0, -p.a));
+    let none = Signal::default();
+    let y0 = [source(0, re(1.0)), source(2, re(1.0))];
+    let [u1, v1] = block2([[0.0, 1.0], [-k, -p.h1]], roots, r1, y0, [&none, &force]);
+    let x2 = b.node(re(-p.h2 / p.mu));
+    let v2 =
+        Signal::part(source(3, re(1.0)), &[x2]).plus(&b.constant(p.f2 / p.mu).through(x2), re(1.0));
+    let u2 = b.held(1).plus(&v2.integral(b.zero), re(1.0));
+    let w = v1.clone().plus(&v2, re(-1.0));
+    b.outputs = [
+        u1,
+        u2,
+        v1,
+        v2,
+        w.clone(),
+        Signal::default().plus(&w, re(-1.0)),
+    ];
+    let coordinates = [
+        plain(PICK[0]),
+        plain(PICK[1]),
+        plain(PICK[2]),
+        plain(PICK[3]),
+    ];
+    b.finish(Kind::Free, coordinates, p, omega)
+}
+
+/// The locked mode of the ideal clutch: one body of mass 1 + μ with velocity v; coordinates
+/// (u1, u2, v, —); left where the contact force N = μ·dv/dt + h2·v − f2 turns negative.
+pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
+    let mut b = Builder::new(omega);
+    let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
+    let damping = (p.h1 + p.h2) / m;
+    let [r1, r2] = quadratic_roots(-damping, k / m);
+    let roots = [b.node(r1), b.node(r2)];
+    let input = b
+        .harmonic(C64::new(0.0, -p.a / m))
+        .plus(&b.constant(p.f2 / m), re(1.0));
+    let none = Signal::default();
+    let y0 = [source(0, re(1.0)), source(2, re(1.0))];
+    let [u1, v] = block2(
+        [[0.0, 1.0], [-k / m, -damping]],
+        roots,
+        r1,
+        y0,
+        [&none, &input],
+    );
+    let u2 = b.held(1).plus(&v.integral(b.zero), re(1.0));
+    // N = [μ·a·sin − μ·k·u1 − (μ·h1 − h2)·v − f2]/(1 + μ), linear in the state and the load.
+    let contact = b
+        .harmonic(C64::new(0.0, -p.mu * p.a / m))
+        .plus(&b.constant(-p.f2 / m), re(1.0))
+        .plus(&u1, re(-p.mu * k / m))
+        .plus(&v, re(-(p.mu * p.h1 - p.h2) / m));
+    b.outputs = [u1, u2, v.clone(), v, Signal::default(), contact];
+    // v is the momentum average, so that a state a rounding off v1 = v2 is read consistently.
+    let average = ([0.0, 0.0, 1.0 / m, p.mu / m], ZERO, 0.0);
+    let coordinates = [plain(PICK[0]), plain(PICK[1]), average, plain([0.0; 4])];
+    b.finish(Kind::Locked, coordinates, p, omega)
+}
+
+/// The engaged mode of the penalty model, its fast relative motion taken out exactly. In
+/// (u1, V, w) the mode's matrix is
+/// ```text
+/// u1' = V + m_w·w,                       m_w = μ/(1 + μ)
+/// V'  = [−k·u1 − (h1 + h2)·V]/(1 + μ) + a_Vw·w + (a·sin + f2)/(1 + μ)
+/// w'  = −k·u1 − (h1 − h2/μ)·V − (c_w + Λ)·w + a·sin − f2/μ,   Λ = λ(1 + μ)/μ
+/// ```
+/// With x_f its real eigenvalue best separated from the others and l = (l_u, l_V, 1, l_s, l_c,
+/// l_1) the left eigenvector on (u1, V, w, sin, cos, 1), η = l·z obeys η' = x_f·η exactly, and
+/// (u1, V) is a two-coordinate block driven by η, the load and f2; w = η − l·(the rest).
+/// Coordinates (u1, u2, V, η); left where w turns negative.
+pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
+    if p.lambda == 0.0 {
+        // No coupling: the free mode's motion, engaged or not, and left where w turns negative.
+        let mut mode = free(p, omega)?;
+        mode.kind = Kind::Engaged;
+        mode.response[G] = mode.response[W].clone();
+        return Ok(mode);
+    }
+    let (k, mu, lambda) = (p.n1 * p.n1, p.mu, p.lambda);
+    let m = 1.0 + mu;
+    let c2 = p.h1 + lambda + (p.h2 + lambda) / mu;
+    let c1 = (p.h1 * p.h2 + lambda * (p.h1 + p.h2)) / mu + k;
+    let c0 = k * (p.h2 + lambda) / mu;
+    let roots = cubic_roots(c2, c1, c0);
+    // The real root whose left eigenvector has the best-conditioned w-normalisation.
+    let det = |x: f64| x * ((p.h1 + p.h2) / m + x) + k / m;
+    let x_f = roots
+        .iter()
+        .filter(|r| r.im == 0.0 && r.re != 0.0)
+        .map(|r| r.re)
+        .max_by(|a, b| (det(*a).abs()).total_cmp(&det(*b).abs()))
+        .ok_or(NOT_SEPARABLE)?;
+    let d = det(x_f);
+    let scale = x_f * x_f + k / m + ((p.h1 + p.h2) / m).powi(2);
+    if d.is_nan() || d.abs() <= 1e-9 * scale {
+        return Err(NOT_SEPARABLE);
+    }
+    let (m_w, a_vw) = (mu / m, -(p.h1 * mu - p.h2) / (m * m));
+    let l_u = k * (-p.h2 / mu - x_f) / d;
+    let l_v = -(x_f * (p.h1 - p.h2 / mu) + k) / d;
+    // The load's part of l: l_f·(R_f − x_f I) = −(l_mech·G), R_f the rotation of (sin, cos).
+    let g_s = l_v * p.a / m + p.a;
+    let g_1 = l_v * p.f2 / m - p.f2 / mu;
+    let denom = omega * omega + x_f * x_f;
+    let (l_s, l_c, l_1) = (g_s * x_f / denom, g_s * omega / denom, g_1 / x_f);
+    // l_f·f(σ) = Re(Z·(l_c − i·l_s)·e^{iωσ}) + l_1.
+    let l_harm = C64::new(l_c, -l_s);
+
+    let mut b = Builder::new(omega);
+    let fast = b.node(re(x_f));
+    let eta = Signal::part(source(3, re(1.0)), &[fast]);
+    let load_part = b.harmonic(l_harm).plus(&b.constant(l_1), re(1.0));
+    let slow = [
+        [-m_w * l_u, 1.0 - m_w * l_v],
+        [-k / m - a_vw * l_u, -(p.h1 + p.h2) / m - a_vw * l_v],
+    ];
+    let [r1, r2] = quadratic_roots(
+        slow[0][0] + slow[1][1],
+        slow[0][0] * slow[1][1] - slow[0][1] * slow[1][0],
+    );
+    let slow_roots = [b.node(r1), b.node(r2)];
+    let u_input = eta.clone().plus(&load_part, re(-1.0));
+    let u_input = Signal::default().plus(&u_input, re(m_w));
+    let v_input = Signal::default()
+        .plus(&eta, re(a_vw))
+        .plus(&load_part, re(-a_vw))
+        .plus(&b.harmonic(C64::new(0.0, -p.a / m)), re(1.0))
+        .plus(&b.constant(p.f2 / m), re(1.0));
+    let y0 = [source(0, re(1.0)), source(2, re(1.0))];
+    let [u1, v] = block2(slow, slow_roots, r1, y0, [&u_input, &v_input]);
+    let w = eta
+        .plus(&load_part, re(-1.0))
+        .plus(&u1, re(-l_u))
+        .plus(&v, re(-l_v));
+    let v1 = v.clone().plus(&w, re(m_w));
+    let v2 = v.plus(&w, re(-1.0 / m));
+    let u2 = b.held(1).plus(&v2.integral(b.zero), re(1.0));
+    b.outputs = [u1, u2, v1, v2, w.clone(), w];
+    // η = w + l_u·u1 + l_V·V + l_f·f(t₀), V = (v1 + μ·v2)/(1 + μ).
+    let eta_row = [l_u, 0.0, 1.0 + l_v / m, -1.0 + l_v * mu / m];
+    let coordinates = [
+        plain(PICK[0]),
+        plain(PICK[1]),
+        ([0.0, 0.0, 1.0 / m, mu / m], ZERO, 0.0),
+        (eta_row, l_harm, l_1),
+    ];
+    b.finish(Kind::Engaged, coordinates, p, omega)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cubic_roots_are_accurate_for_a_stiff_coupling() {
+        // λ = 1e9: the slow roots must keep their digits beside a root of about −1.5e9.
+        for lambda in [1e2, 1e5, 1e9] {
+            let (h1, h2, mu, k) = (0.1, 0.1, 2.0, 1.0);
+            let c2 = h1 + lambda + (h2 + lambda) / mu;
+            let c1 = (h1 * h2 + lambda * (h1 + h2)) / mu + k;
+            let c0 = k * (h2 + lambda) / mu;
+            let roots = cubic_roots(c2, c1, c0);
+            for r in roots {
+                let residual = ((r + c2) * r + c1) * r + c0;
+                let scale = r.norm().powi(3) + c2 * r.norm_sqr() + c1 * r.norm() + c0;
+                assert!(
+                    residual.norm() <= 1e-14 * scale,
+                    "λ = {lambda}: root {r}, residual {residual}"
+                );
+            }
+            // Vieta: the product of the roots is −c0, the sum −c2.
+            let product = roots[0] * roots[1] * roots[2];
+            assert!(
+                (product.re + c0).abs() <= 1e-13 * c0,
+                "λ = {lambda}: {product}"
+            );
+        }
+    }
+
+    #[test]
+    fn quadratic_roots_keep_a_tiny_root_beside_a_large_one() {
+        let [a, b] = quadratic_roots(-1e8, 1.0);
+        assert!(
+            (a.re + 1e8).abs() < 1e-6 && (b.re + 1e-8).abs() < 1e-22,
+            "{a} {b}"
+        );
+        let [c, d] = quadratic_roots(-0.1, 1.0);
+        assert_eq!(c, d.conj());
+        assert!((c * d - 1.0).norm() < 1e-15);
+    }
+}

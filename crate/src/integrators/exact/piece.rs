@@ -1,0 +1,488 @@
+//! One stretch of motion in one mode, from a state at t₀: its exact value at any σ = t − t₀,
+//! the first instant its switching function turns negative, its integrals and its Jacobian.
+
+use nalgebra::Matrix3;
+
+use super::expoly::{cexp, integral_of_exp, C64};
+use super::modes::{Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, U1, U2, V1, V2, W};
+
+/// The most bisection or Newton iterations spent on one root.
+const MAX_ROOT_ITERATIONS: u64 = 100;
+
+const ZERO: C64 = C64::new(0.0, 0.0);
+
+/// The switching function's rounding, relative to the sum of its coefficients' magnitudes.
+const NOISE: f64 = 1e-13;
+
+/// A mode's motion from one state: each output as one real-valued exponential polynomial.
+/// Everything lives on the stack: a piece is built for every stretch between switches.
+pub(crate) struct Piece<'m> {
+    mode: &'m Mode,
+    /// e^{iωt₀}.
+    z: C64,
+    /// Each output's coefficients over the mode's basis.
+    out: [[C64; MAX_TERMS]; OUTPUTS],
+}
+
+/// The basis σᵏe^{νσ} and its derivative at one σ.
+struct Values {
+    value: [C64; MAX_TERMS],
+    slope: [C64; MAX_TERMS],
+}
+
+impl<'m> Piece<'m> {
+    /// The motion from (u1, u2, v1, v2) at t₀; `omega` is the load's frequency.
+    pub(crate) fn new(mode: &'m Mode, t0: f64, state: [f64; 4], omega: f64) -> Self {
+        let (s, c) = crate::math::sin_cos(omega * t0);
+        let z = C64::new(c, s);
+        let mut q = [0.0; 4];
+        for (qj, (row, harm, cons)) in q.iter_mut().zip(&mode.coordinates) {
+            *qj = row.iter().zip(&state).map(|(r, x)| r * x).sum::<f64>() + (z * harm).re + cons;
+        }
+        let n = mode.basis.len();
+        let mut out = [[ZERO; MAX_TERMS]; OUTPUTS];
+        for (o, e) in out.iter_mut().enumerate() {
+            let r = &mode.response[o];
+            for t in 0..n {
+                let mut v = r[CONST][t];
+                for (j, qj) in q.iter().enumerate() {
+                    v += r[j][t] * *qj;
+                }
+                e[t] += v;
+                // Re(Z·h(σ)) = (Z·h + conj(Z·h))/2: the harmonic part and its conjugate.
+                let h = r[HARM][t] * z * 0.5;
+                e[t] += h;
+                e[mode.conj[t]] += h.conj();
+            }
+        }
+        Self { mode, z, out }
+    }
+
+    fn values(&self, sigma: f64) -> Values {
+        self.values_from(sigma, &self.mode.exps(sigma))
+    }
+
+    fn values_from(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> Values {
+        let nodes = &self.mode.nodes;
+        let mut v = Values {
+            value: [ZERO; MAX_TERMS],
+            slope: [ZERO; MAX_TERMS],
+        };
+        for (t, &(node, k)) in self.mode.basis.iter().enumerate() {
+            let e = exps[node];
+            let nu = nodes.get(node);
+            let (p, dp) = match k {
+                0 => (1.0, 0.0),
+                1 => (sigma, 1.0),
+                2 => (sigma * sigma, 2.0 * sigma),
+                _ => (sigma.powi(k as i32), k as f64 * sigma.powi(k as i32 - 1)),
+            };
+            v.value[t] = e * p;
+            v.slope[t] = e * (nu * p + dp);
+        }
+        v
+    }
+
+    /// Re Σ cₜ·bₜ over the mode's basis.
+    fn dot(&self, coefficients: &[C64], basis: &[C64; MAX_TERMS]) -> f64 {
+        let n = self.mode.basis.len();
+        coefficients[..n]
+            .iter()
+            .zip(&basis[..n])
+            .fold(0.0, |acc, (c, b)| acc + (c.re * b.re - c.im * b.im))
+    }
+
+    /// (u1, u2, v1, v2) at σ.
+    pub(crate) fn state(&self, sigma: f64) -> [f64; 4] {
+        let v = self.values(sigma);
+        [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], &v.value))
+    }
+
+    /// The switching function and its slope at σ.
+    fn switching(&self, v: &Values) -> (f64, f64) {
+        (
+            self.dot(&self.out[G], &v.value),
+            self.dot(&self.out[G], &v.slope),
+        )
+    }
+
+    /// The first σ in (0, `until`] where the switching function turns negative, or `None`.
+    /// The function is sampled every `mode.scan` or closer, with its exact slope; a sign
+    /// change brackets a root, and so does a minimum between two samples (found from the
+    /// slope) that dips below zero, so that a short excursion is not missed. `work` counts
+    /// the evaluations.
+    pub(crate) fn first_crossing(&self, until: f64, work: &mut u64) -> Option<f64> {
+        let steps = (until / self.mode.scan).ceil().max(1.0);
+        let h = until / steps;
+        let nodes = self.mode.nodes.len();
+        let factors = self.mode.exps(h);
+        let mut exps = [C64::new(1.0, 0.0); MAX_NODES];
+        let (g_0, mut slope_a) = self.switching(&self.values_from(0.0, &exps));
+        // Just after a switch the function is zero to rounding, and so may read negative: a
+        // crossing counts once the function has been clearly positive, or where it is clearly
+        // negative. Otherwise a release, where the relative velocity leaves zero with zero
+        // slope, would be taken for a new contact, and the modes would chatter.
+        let noise = NOISE
+            * self.out[G][..self.mode.basis.len()]
+                .iter()
+                .map(|c| c.l1_norm())
+                .sum::<f64>();
+        let mut armed = g_0 > noise;
+        let counts = |g: f64, armed: bool| g < 0.0 && (armed || g < -noise);
+        let (mut a, mut g_a) = (0.0, g_0.max(0.0));
+        for i in 1..=steps as u64 {
+            *work += 1;
+            // Marching the exponentials keeps the scan cheap; roots are refined by direct
+            // evaluation, so the marching's rounding never reaches the answer.
+            for (e, f) in exps[..nodes].iter_mut().zip(&factors) {
+                *e *= f;
+            }
+            let b = if i == steps as u64 {
+                until
+            } else {
+                i as f64 * h
+            };
+            let (g_b, slope_b) = self.switching(&self.values_from(b, &exps));
+            if counts(g_b, armed) {
+                return Some(self.refine(a, b, g_a, g_b, work));
+            }
+            if slope_a < 0.0 && slope_b > 0.0 {
+                // A minimum inside: where the slope vanishes, is the function negative?
+                let low = self.slope_root(a, b, work);
+                let g_low = self.switching(&self.values(low)).0;
+                if counts(g_low, armed || g_low.abs() > noise) {
+                    return Some(self.refine(a, low, g_a, g_low, work));
+                }
+            }
+            armed |= g_b > noise;
+            (a, g_a, slope_a) = (b, g_b, slope_b);
+        }
+        None
+    }
+
+    /// The root of the switching function in [a, b], where it is `g_a` ≥ 0 at a and `g_b` < 0
+    /// at b: from the secant's estimate, Newton's method kept inside the bracket (bisection
+    /// where it would leave it), until the step is at rounding. Returns a point on the
+    /// negative side where one is that close, else the root as found.
+    fn refine(&self, mut a: f64, mut b: f64, g_a: f64, g_b: f64, work: &mut u64) -> f64 {
+        let mut x = if g_a - g_b > 0.0 {
+            a + (b - a) * g_a / (g_a - g_b)
+        } else {
+            0.5 * (a + b)
+        };
+        if !(x > a && x < b) {
+            x = 0.5 * (a + b);
+        }
+        for _ in 0..MAX_ROOT_ITERATIONS {
+            *work += 1;
+            let (g, slope) = self.switching(&self.values(x));
+            if g < 0.0 {
+                b = x;
+            } else {
+                a = x;
+            }
+            let step = if slope != 0.0 {
+                g / slope
+            } else {
+                f64::INFINITY
+            };
+            let resolution = 4.0 * f64::EPSILON * b.abs();
+            if b - a <= resolution || step.abs() <= resolution {
+                return if b - x <= 2.0 * resolution { b } else { x };
+            }
+            let newton = x - step;
+            x = if newton > a && newton < b {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
+        }
+        b
+    }
+
+    /// Where the switching function's slope vanishes in [a, b] (negative at a, positive at b).
+    fn slope_root(&self, mut a: f64, mut b: f64, work: &mut u64) -> f64 {
+        for _ in 0..MAX_ROOT_ITERATIONS {
+            *work += 1;
+            let mid = 0.5 * (a + b);
+            if mid <= a || mid >= b {
+                break;
+            }
+            if self.switching(&self.values(mid)).1 < 0.0 {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        0.5 * (a + b)
+    }
+
+    /// The integrals of the characteristics over [0, τ]: ∫v1·sin ωt, ∫v1², ∫v2², ∫w².
+    pub(crate) fn integrals(&self, tau: f64, omega: f64) -> [f64; 4] {
+        let mode = self.mode;
+        let nodes = &mode.nodes;
+        let exps = mode.exps(tau);
+        let nu = |t: usize| nodes.get(mode.basis[t].0);
+        let power = |t: usize| mode.basis[t].1;
+        // ∫v1·sin(ω(t₀ + σ)), sin(ω(t₀ + σ)) = (−iZ·e^{iωσ} + i·conj(Z)·e^{−iωσ})/2.
+        let iw = C64::new(0.0, omega);
+        let (up, down) = (
+            C64::new(0.0, -0.5) * self.z,
+            C64::new(0.0, 0.5) * self.z.conj(),
+        );
+        let rotation = cexp(iw * tau);
+        let mut v1_sin = 0.0;
+        for &t in &mode.velocity_terms {
+            let c = self.out[V1][t];
+            if c == ZERO {
+                continue;
+            }
+            let e = exps[mode.basis[t].0];
+            let plus = power_integral(power(t), nu(t) + iw, tau, e * rotation);
+            let minus = power_integral(power(t), nu(t) - iw, tau, e * rotation.conj());
+            v1_sin += (c * (up * plus + down * minus)).re;
+        }
+        // The quadratic integrals share the integrals of the basis' pairwise products; only
+        // the terms the velocities use take part.
+        let mut sq = [0.0; 3];
+        for (i, &s) in mode.velocity_terms.iter().enumerate() {
+            for &t in &mode.velocity_terms[i..] {
+                let (es, et) = (exps[mode.basis[s].0], exps[mode.basis[t].0]);
+                let pair = power_integral(power(s) + power(t), nu(s) + nu(t), tau, es * et);
+                let weight = if s == t { 1.0 } else { 2.0 };
+                for (acc, o) in sq.iter_mut().zip([V1, V2, W]) {
+                    *acc += weight * (self.out[o][s] * self.out[o][t] * pair).re;
+                }
+            }
+        }
+        [v1_sin, sq[0], sq[1], sq[2]]
+    }
+
+    /// ∂(u1, v1, v2)(τ)/∂(u1, v1, v2)(0): the piece's transition matrix.
+    pub(crate) fn jacobian(&self, tau: f64) -> Matrix3<f64> {
+        let v = self.values(tau);
+        let mut j = Matrix3::zeros();
+        for (r, o) in [U1, V1, V2].into_iter().enumerate() {
+            for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
+                let h = self.dot(&self.mode.response[o][slot], &v.value);
+                if h == 0.0 {
+                    continue;
+                }
+                for (col, x) in [0usize, 2, 3].into_iter().enumerate() {
+                    j[(r, col)] += h * row[x];
+                }
+            }
+        }
+        j
+    }
+}
+
+/// ∫₀^τ σᵏ·e^{zσ} dσ, given e^{zτ}: the closed form for k = 0, the upward recursion
+/// Iₖ = (τᵏe^{zτ} − k·Iₖ₋₁)/z where it is stable (|zτ| beyond 2k + 2), and composite
+/// Gauss–Legendre otherwise (only confluent modes have k > 0).
+fn power_integral(k: usize, z: C64, tau: f64, exp_tau: C64) -> C64 {
+    if k == 0 {
+        let x = z * tau;
+        if x.norm() < 0.5 {
+            return integral_of_exp(z, tau);
+        }
+        return (exp_tau - 1.0) / z;
+    }
+    if (z * tau).norm() >= 2.0 * k as f64 + 2.0 {
+        let mut i = (exp_tau - 1.0) / z;
+        for j in 1..=k {
+            i = (exp_tau * tau.powi(j as i32) - i * j as f64) / z;
+        }
+        return i;
+    }
+    gauss_legendre(k, z, tau)
+}
+
+/// Nodes and weights of 16-point Gauss–Legendre quadrature on [−1, 1] (half of them; the rule
+/// is symmetric).
+const GL16: [(f64, f64); 8] = [
+    (0.095_012_509_837_637_44, 0.189_450_610_455_068_5),
+    (0.281_603_550_779_258_9, 0.182_603_415_044_923_6),
+    (0.458_016_777_657_227_4, 0.169_156_519_395_002_5),
+    (0.617_876_244_402_643_8, 0.149_595_988_816_576_7),
+    (0.755_404_408_355_003, 0.124_628_971_255_533_9),
+    (0.865_631_202_387_831_7, 0.095_158_511_682_492_8),
+    (0.944_575_023_073_232_6, 0.062_253_523_938_647_9),
+    (0.989_400_934_991_649_9, 0.027_152_459_411_754_1),
+];
+
+/// ∫₀^τ σᵏe^{zσ} dσ by 16-point Gauss–Legendre on subintervals short enough (|z|·h ≤ 1/2)
+/// that the rule is exact to rounding for the degrees that occur (k ≤ 14).
+fn gauss_legendre(k: usize, z: C64, tau: f64) -> C64 {
+    let pieces = ((2.0 * z.norm() * tau).ceil() as usize).clamp(1, 10_000);
+    let h = tau / pieces as f64;
+    let mut sum = C64::new(0.0, 0.0);
+    for p in 0..pieces {
+        let mid = (p as f64 + 0.5) * h;
+        for &(x, w) in &GL16 {
+            for s in [mid - 0.5 * h * x, mid + 0.5 * h * x] {
+                sum += cexp(z * s) * (w * s.powi(k as i32));
+            }
+        }
+    }
+    sum * (0.5 * h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::modes::{engaged, free, locked, Kind};
+    use super::*;
+    use crate::known::paper;
+    use crate::model::params::Params;
+
+    impl Piece<'_> {
+        /// d/dσ of (u1, u2, v1, v2) at σ, from the basis' exact derivative.
+        fn rates(&self, sigma: f64) -> [f64; 4] {
+            let v = self.values(sigma);
+            [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], &v.slope))
+        }
+
+        /// The relative velocity w at σ, as the mode computes it (directly, not as v1 − v2).
+        fn relative(&self, sigma: f64) -> f64 {
+            self.dot(&self.out[W], &self.values(sigma).value)
+        }
+    }
+
+    /// The right-hand side of the mode's equations of motion at (t, u1, u2, v1, v2).
+    /// `w` is du1/dt − du2/dt, given apart: with λ = 1e9 the difference of v1 and v2 would
+    /// lose the digits λ multiplies.
+    fn equations(p: &Params, omega: f64, kind: Kind, t: f64, x: [f64; 4], w: f64) -> [f64; 4] {
+        let [u1, _, v1, v2] = x;
+        let (k, load) = (p.n1 * p.n1, p.a * (omega * t).sin());
+        match kind {
+            Kind::Free | Kind::Engaged => {
+                let coupling = if kind == Kind::Engaged {
+                    p.lambda * w
+                } else {
+                    0.0
+                };
+                [
+                    v1,
+                    v2,
+                    load - p.h1 * v1 - k * u1 - coupling,
+                    (p.f2 - p.h2 * v2 + coupling) / p.mu,
+                ]
+            }
+            Kind::Locked => {
+                let a = (load + p.f2 - (p.h1 + p.h2) * v1 - k * u1) / (1.0 + p.mu);
+                [v1, v1, a, a]
+            }
+        }
+    }
+
+    /// Parameter sets with every confluence the modes must survive.
+    fn hard_cases() -> Vec<(&'static str, Params, f64)> {
+        let p = paper();
+        vec![
+            ("paper", p, 0.7),
+            ("no friction on mass 2", Params { h2: 0.0, ..p }, 0.7),
+            ("no spring", Params { n1: 0.0, ..p }, 0.7),
+            (
+                "no spring, no friction on mass 1",
+                Params {
+                    n1: 0.0,
+                    h1: 0.0,
+                    ..p
+                },
+                0.7,
+            ),
+            ("undamped resonance", Params { h1: 0.0, ..p }, 1.0),
+            ("critical damping", Params { h1: 2.0, ..p }, 0.7),
+            ("no coupling", Params { lambda: 0.0, ..p }, 0.7),
+            ("stiff coupling", Params { lambda: 1e9, ..p }, 0.7),
+            (
+                "locked resonance, frictionless",
+                Params {
+                    h1: 0.0,
+                    h2: 0.0,
+                    ..p
+                },
+                1.0 / 3f64.sqrt(),
+            ),
+            (
+                "nearly critical",
+                Params {
+                    h1: 2.0 + 1e-9,
+                    ..p
+                },
+                0.7,
+            ),
+        ]
+    }
+
+    #[test]
+    fn every_mode_solves_its_equations_of_motion() {
+        for (name, p, omega) in hard_cases() {
+            let modes = [
+                free(&p, omega).unwrap(),
+                engaged(&p, omega).unwrap(),
+                locked(&p, omega).unwrap(),
+            ];
+            for mode in &modes {
+                let t0 = 1.3;
+                let start = if mode.kind == Kind::Locked {
+                    [0.2, 0.5, -0.1, -0.1]
+                } else {
+                    [0.2, 0.5, -0.1, 0.3]
+                };
+                let piece = Piece::new(mode, t0, start, omega);
+                let at0 = piece.state(0.0);
+                for (a, b) in at0.iter().zip(&start) {
+                    assert!(
+                        (a - b).abs() < 1e-13,
+                        "{name}, {:?}: starts at {at0:?}, not {start:?}",
+                        mode.kind
+                    );
+                }
+                for sigma in [0.01, 0.9, 4.0, 8.9] {
+                    let x = piece.state(sigma);
+                    let w = piece.relative(sigma);
+                    if mode.kind != Kind::Locked {
+                        assert!(
+                            (w - (x[2] - x[3])).abs() < 1e-14,
+                            "{name}: w = {w} vs {:?}",
+                            x
+                        );
+                    }
+                    let want = equations(&p, omega, mode.kind, t0 + sigma, x, w);
+                    let got = piece.rates(sigma);
+                    for i in 0..4 {
+                        let scale = 1.0 + want[i].abs();
+                        assert!(
+                            (got[i] - want[i]).abs() <= 1e-10 * scale,
+                            "{name}, {:?}, σ = {sigma}: rate {i} is {} by the solution, {} by the equations",
+                            mode.kind, got[i], want[i]
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn power_integrals_agree_across_their_three_ways() {
+        for (k, z) in [
+            (1, C64::new(-0.3, 2.0)),
+            (2, C64::new(0.0, 0.0)),
+            (3, C64::new(-1.0, 0.5)),
+            (5, C64::new(-40.0, 3.0)),
+        ] {
+            for tau in [0.5, 3.0] {
+                let e = cexp(z * tau);
+                let got = power_integral(k, z, tau, e);
+                let quad = gauss_legendre(k, z, tau);
+                assert!(
+                    (got - quad).norm() <= 1e-13 * quad.norm().max(1e-300),
+                    "k = {k}, z = {z}, τ = {tau}: {got} vs {quad}"
+                );
+            }
+        }
+        // σ² over [0, 3]: 9.
+        assert!((gauss_legendre(2, C64::new(0.0, 0.0), 3.0).re - 9.0).abs() < 1e-13);
+    }
+}

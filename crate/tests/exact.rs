@@ -1,0 +1,182 @@
+//! The exact integrator's promises beyond agreeing with the independent reference
+//! (`exact_reference.rs`): Newmark converges to it at second order, the penalty model converges
+//! to the exact clutch as 1/λ, a stiff λ costs it nothing more, degenerate parameters that
+//! confluent exponents make awkward are solved all the same, and its histories follow the same
+//! motion as Newmark's.
+#![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
+
+use vibromotor::known::paper;
+use vibromotor::{characteristics, history, Characteristics, Method, Model, Params, Settings};
+
+fn exact(p: &Params, omega: f64, model: Model) -> Characteristics {
+    let s = Settings {
+        model,
+        method: Method::Exact,
+        ..Settings::default()
+    };
+    characteristics(p, omega, &s).unwrap()
+}
+
+fn newmark(p: &Params, omega: f64, steps: u64) -> Characteristics {
+    let s = Settings {
+        dt: Some(2.0 * std::f64::consts::PI / omega / steps as f64),
+        tolerance: 1e-12,
+        ..Settings::default()
+    };
+    characteristics(p, omega, &s).unwrap()
+}
+
+#[test]
+fn newmark_converges_to_the_exact_answer_at_second_order() {
+    for omega in [0.5, 1.0, 3.0] {
+        let truth = exact(&paper(), omega, Model::Penalty);
+        let errors: Vec<f64> = [500u64, 1000, 2000, 4000]
+            .iter()
+            .map(|&n| (newmark(&paper(), omega, n).a_v / truth.a_v - 1.0).abs())
+            .collect();
+        for w in errors.windows(2) {
+            let order = (w[0] / w[1]).log2();
+            assert!(
+                (order - 2.0).abs() < 0.25,
+                "ω = {omega}: errors {errors:?}, order {order}"
+            );
+        }
+        // The default step is within the accuracy target of the truth.
+        let default = characteristics(&paper(), omega, &Settings::default()).unwrap();
+        assert!((default.eta / truth.eta - 1.0).abs() < 1e-4);
+    }
+}
+
+#[test]
+fn the_penalty_model_tends_to_the_exact_clutch_as_one_over_lambda() {
+    for omega in [0.5, 3.0] {
+        let clutch = exact(&paper(), omega, Model::Clutch);
+        let gap = |lambda: f64| {
+            let p = Params { lambda, ..paper() };
+            (exact(&p, omega, Model::Penalty).eta - clutch.eta).abs()
+        };
+        let gaps: Vec<f64> = [1e3, 1e4, 1e5, 1e6].into_iter().map(gap).collect();
+        for w in gaps.windows(2) {
+            let ratio = w[0] / w[1];
+            assert!((ratio - 10.0).abs() < 1.5, "ω = {omega}: gaps {gaps:?}");
+        }
+    }
+}
+
+#[test]
+fn a_stiff_coupling_costs_the_exact_method_no_more() {
+    for omega in [0.3, 1.0, 3.0] {
+        let soft = exact(&paper(), omega, Model::Penalty);
+        for lambda in [1e4, 1e6, 1e9] {
+            let p = Params {
+                lambda,
+                mu: 0.1,
+                ..paper()
+            };
+            let stiff = exact(&p, omega, Model::Penalty);
+            assert!(
+                stiff.converged && stiff.energy_residual.abs() < 1e-12,
+                "λ = {lambda}: {stiff:?}"
+            );
+            assert!(
+                stiff.steps <= 3 * soft.steps,
+                "λ = {lambda}, ω = {omega}: {} vs {} evaluations",
+                stiff.steps,
+                soft.steps
+            );
+        }
+    }
+    // Newmark refuses the same request: its chatter bound asks for too many steps.
+    let p = Params {
+        lambda: 1e9,
+        mu: 0.1,
+        ..paper()
+    };
+    assert!(characteristics(&p, 0.3, &Settings::default()).is_err());
+}
+
+#[test]
+fn degenerate_parameters_are_solved_to_the_same_standard() {
+    let p = paper();
+    let cases = [
+        (
+            "no friction on mass 2, a load",
+            Params {
+                h2: 0.0,
+                f2: -0.001,
+                ..p
+            },
+            1.0,
+        ),
+        ("undamped mass 1 at resonance", Params { h1: 0.0, ..p }, 1.0),
+        ("critical damping", Params { h1: 2.0, ..p }, 0.7),
+        ("no coupling", Params { lambda: 0.0, ..p }, 0.7),
+    ];
+    for (name, q, omega) in cases {
+        for model in [Model::Penalty, Model::Clutch] {
+            let c = exact(&q, omega, model);
+            assert!(c.converged, "{name}, {model:?}: {c:?}");
+            assert!(c.energy_residual.abs() < 1e-11, "{name}, {model:?}: {c:?}");
+            // Newmark with a fine step agrees to its own accuracy.
+            let s = Settings {
+                model,
+                dt: Some(2.0 * std::f64::consts::PI / omega / 8000.0),
+                tolerance: 1e-11,
+                ..Settings::default()
+            };
+            let n = characteristics(&q, omega, &s).unwrap();
+            for (what, a, b) in [("v̄2", c.mean_v2, n.mean_v2), ("A_v", c.a_v, n.a_v)] {
+                assert!(
+                    (a - b).abs() <= 1e-5 * b.abs().max(1e-6),
+                    "{name}, {model:?}: {what} {a} exact, {b} Newmark"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn exact_histories_follow_newmarks_motion_and_are_sampled_as_asked() {
+    for model in [Model::Penalty, Model::Clutch] {
+        let s = Settings {
+            model,
+            method: Method::Exact,
+            ..Settings::default()
+        };
+        let h = history(&paper(), 3.0, &s, 20.0, 400).unwrap();
+        assert!(h.len() >= 360 && h.len() <= 402, "{} samples", h.len());
+        assert!(h.dt.is_finite() && h.dt > 0.0);
+        // Newmark a hundred times finer on the same grid, every step kept: sample i of the
+        // exact history is step 100·i of Newmark's.
+        let per_period = (2.0 * std::f64::consts::PI / 3.0 / h.dt).round();
+        let fine = Settings {
+            model,
+            dt: Some(h.dt / 100.0),
+            ..Settings::default()
+        };
+        assert_eq!(
+            fine.steps_per_period(&paper(), 3.0).unwrap(),
+            100 * per_period as u64
+        );
+        let n = history(&paper(), 3.0, &fine, 20.0, 1_000_000).unwrap();
+        assert_eq!(n.stride, 1);
+        for i in (0..h.len()).step_by(7) {
+            let j = 100 * i;
+            if j >= n.len() {
+                break;
+            }
+            assert!((h.t[i] - n.t[j]).abs() < 1e-9);
+            for (what, a, b) in [
+                ("u1", h.u1[i], n.u1[j]),
+                ("u2", h.u2[i], n.u2[j]),
+                ("v2", h.v2[i], n.v2[j]),
+            ] {
+                assert!(
+                    (a - b).abs() < 1e-5,
+                    "{model:?} t = {}: {what} {a} exact, {b} Newmark",
+                    h.t[i]
+                );
+            }
+        }
+    }
+}
