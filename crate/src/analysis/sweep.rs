@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::characteristics::Characteristics;
-use crate::analysis::steady::characteristics_from;
+use crate::analysis::steady::{characteristics_from, WarmStart};
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
 use crate::model::settings::Settings;
@@ -109,17 +109,64 @@ impl Sweep {
     }
 }
 
-/// The characteristics at each of `omegas`, each from the initial conditions, or from the
-/// previous point's steady state with `settings.warm_start`. The step budget applies to the
-/// whole sweep.
+/// Continuation along a line of steady states: the next start predicted from the last two
+/// orbits by a secant (from the last one alone after the first), so that a point costs the
+/// few Newton periods its own change needs rather than those from the initial conditions.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Continuation {
+    last: Vec<(f64, WarmStart)>,
+}
+
+impl Continuation {
+    /// The start for the point at `x` along the line, if any orbit is known.
+    pub(crate) fn predict(&self, x: f64) -> Option<WarmStart> {
+        match self.last.as_slice() {
+            [] => None,
+            [(_, only)] => Some(*only),
+            [.., (x0, a), (x1, b)] => {
+                let f = (x - x1) / (x1 - x0);
+                if !f.is_finite() || f.abs() > 2.0 {
+                    return Some(*b);
+                }
+                // The periodic part (u1, du1/dt, du2/dt) extrapolated; u2 does not matter.
+                let mut out = *b;
+                for i in [0, 2, 3] {
+                    out[i] = b[i] + f * (b[i] - a[i]);
+                }
+                Some(out)
+            }
+        }
+    }
+
+    /// Records the converged orbit at `x`; a point that did not converge breaks the line.
+    pub(crate) fn record(&mut self, x: f64, converged: bool, end: WarmStart) {
+        if !converged {
+            self.last.clear();
+            return;
+        }
+        if self.last.len() == 2 {
+            self.last.remove(0);
+        }
+        self.last.push((x, end));
+    }
+}
+
+/// The characteristics at each of `omegas`, each from the initial conditions, or with
+/// `settings.warm_start` by continuation from the previous points' steady states. The step
+/// budget applies to the whole sweep.
 pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Result<Sweep, Error> {
     let mut out = Sweep::default();
     let mut left = settings.max_steps;
-    let mut warm = None;
+    let mut line = Continuation::default();
     for &omega in omegas {
         let point = Settings {
             max_steps: left,
             ..*settings
+        };
+        let warm = if settings.warm_start {
+            line.predict(omega)
+        } else {
+            None
         };
         let (c, end) = characteristics_from(params, omega, &point, warm).map_err(|e| match e {
             // The point saw only what was left of the budget; name the sweep's whole budget.
@@ -129,9 +176,7 @@ pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Res
             },
             other => other,
         })?;
-        if settings.warm_start && c.converged {
-            warm = Some(end);
-        }
+        line.record(omega, c.converged, end);
         left -= c.steps.min(left);
         out.push(&c);
     }

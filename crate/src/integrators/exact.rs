@@ -13,6 +13,8 @@
 //! many as it has samples. The work is counted in evaluations of the exact motion.
 
 mod expoly;
+mod linear;
+mod mode;
 mod modes;
 mod piece;
 
@@ -23,7 +25,7 @@ use super::integrator::{Integrator, Jump, Point, Record};
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
 use crate::model::settings::{check_omega, Model, Settings};
-use modes::{Kind, Mode};
+use mode::{Kind, Mode};
 use piece::Piece;
 
 /// The steady-state tolerance the exact integrator iterates to at least. Newton converges

@@ -195,7 +195,7 @@ pub(crate) struct Term {
 /// A sum of [`Term`]s, at most one per (node, k).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub(crate) struct ExpPoly {
-    pub(crate) terms: Vec<Term>,
+    terms: Vec<Term>,
 }
 
 impl ExpPoly {
@@ -204,6 +204,11 @@ impl ExpPoly {
         let mut p = Self::default();
         p.push(C64::new(1.0, 0.0), node, 0);
         p
+    }
+
+    /// The terms.
+    pub(crate) fn terms(&self) -> &[Term] {
+        &self.terms
     }
 
     /// Adds c·σᵏ·e^{νσ}.
@@ -216,7 +221,7 @@ impl ExpPoly {
 
     /// Adds `s` times `other`.
     pub(crate) fn add_scaled(&mut self, other: &ExpPoly, s: C64) {
-        for t in &other.terms {
+        for t in other.terms() {
             self.push(t.c * s, t.node, t.k);
         }
     }
@@ -252,7 +257,7 @@ impl At {
 impl ExpPoly {
     /// The value at the instant `at` describes.
     pub(crate) fn eval(&self, at: &At) -> C64 {
-        self.terms.iter().fold(C64::new(0.0, 0.0), |acc, t| {
+        self.terms().iter().fold(C64::new(0.0, 0.0), |acc, t| {
             acc + t.c * at.exp[t.node] * at.sigma.powi(t.k as i32)
         })
     }
@@ -260,7 +265,7 @@ impl ExpPoly {
     /// d/dσ: each term c·σᵏe^{νσ} gives c·ν·σᵏe^{νσ} + c·k·σ^{k−1}e^{νσ}.
     pub(crate) fn derivative(&self, nodes: &Nodes) -> Self {
         let mut out = Self::default();
-        for t in &self.terms {
+        for t in self.terms() {
             out.push(t.c * nodes.get(t.node), t.node, t.k);
             if t.k > 0 {
                 out.push(t.c * t.k as f64, t.node, t.k - 1);
@@ -273,7 +278,7 @@ impl ExpPoly {
 /// ∫₀^τ e^{zσ} dσ = τ·φ₁(zτ), φ₁(x) = (eˣ − 1)/x, without cancellation near x = 0.
 pub(crate) fn integral_of_exp(z: C64, tau: f64) -> C64 {
     let x = z * tau;
-    if x.norm() < 0.5 {
+    if x.norm_sqr() < 0.25 {
         // φ₁(x) = Σ xᵐ/(m+1)!: 18 terms leave less than 0.5¹⁸/19! ≈ 3e-23.
         let mut term = C64::new(1.0, 0.0);
         let mut sum = term;

@@ -16,39 +16,12 @@
 //! the constant input, all as coefficient vectors over one basis of terms σᵏe^{νσ}.
 
 use super::expoly::{ExpPoly, NodeSet, Nodes, C64};
+use super::linear::{self, quadratic_roots, Linear};
+use super::mode::{
+    Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U1, V1, V2, W,
+};
 use crate::model::error::Error;
 use crate::model::params::Params;
-
-/// Output indices.
-pub(crate) const U1: usize = 0;
-pub(crate) const U2: usize = 1;
-pub(crate) const V1: usize = 2;
-pub(crate) const V2: usize = 3;
-pub(crate) const W: usize = 4;
-/// The switching function: the mode is left where it turns negative.
-pub(crate) const G: usize = 5;
-pub(crate) const OUTPUTS: usize = 6;
-
-/// Source slots: the mode's coordinates (at most four), the harmonic input and the constant.
-pub(crate) const HARM: usize = 4;
-pub(crate) const CONST: usize = 5;
-pub(crate) const SOURCES: usize = 6;
-
-/// The most exponents and basis terms a mode may have (the hot loops keep them on the stack).
-/// A mode has at most seven exponents; only confluent ones have powers of σ beyond the first.
-pub(crate) const MAX_NODES: usize = 12;
-pub(crate) const MAX_TERMS: usize = 48;
-
-/// The coupling modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Kind {
-    /// The masses move apart (penalty model with du1/dt ≤ du2/dt, or the clutch released).
-    Free,
-    /// The penalty damper acts (du1/dt > du2/dt).
-    Engaged,
-    /// The ideal clutch holds the masses together.
-    Locked,
-}
 
 /// A coefficient for each source slot.
 type Sources = [C64; SOURCES];
@@ -137,23 +110,6 @@ fn block2(
     out
 }
 
-/// The roots of x² − trace·x + det, the larger in magnitude first and the other from Vieta's
-/// product, so that neither loses digits.
-fn quadratic_roots(trace: f64, det: f64) -> [C64; 2] {
-    let disc = trace * trace - 4.0 * det;
-    if disc >= 0.0 {
-        let s = disc.sqrt();
-        let big = 0.5 * (trace + if trace >= 0.0 { s } else { -s });
-        if big == 0.0 {
-            return [re(0.0), re(0.0)];
-        }
-        [re(big), re(det / big)]
-    } else {
-        let im = 0.5 * (-disc).sqrt();
-        [C64::new(0.5 * trace, im), C64::new(0.5 * trace, -im)]
-    }
-}
-
 /// The real roots of x³ + c2x² + c1x + c0 (all coefficients ≥ 0, so every real root is ≤ 0)
 /// and the complex ones, each polished by Newton's method on the cubic itself, whose
 /// coefficients are sums of positive terms and so accurate even when λ is huge.
@@ -205,47 +161,6 @@ fn cubic_roots(c2: f64, c1: f64, c0: f64) -> [C64; 3] {
         roots[2] = roots[1].conj();
     }
     roots
-}
-
-/// One mode, solved: the basis of terms, and each output's response to each source.
-#[derive(Debug, Clone)]
-pub(crate) struct Mode {
-    pub(crate) kind: Kind,
-    pub(crate) nodes: Nodes,
-    /// The basis: (node, power of σ).
-    pub(crate) basis: Vec<(usize, usize)>,
-    /// The index of each term's complex conjugate in the basis.
-    pub(crate) conj: Vec<usize>,
-    /// `response[o][s]`: output o's coefficients over the basis for source slot s.
-    pub(crate) response: [[Vec<C64>; SOURCES]; OUTPUTS],
-    /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
-    /// Re(Z·harmonic) + constant.
-    pub(crate) coordinates: [([f64; 4], C64, f64); 4],
-    /// The basis terms the velocities (v1, v2, w) use, the only ones the quadratic integrals
-    /// need.
-    pub(crate) velocity_terms: Vec<usize>,
-    /// For each node, the index of its complex conjugate.
-    conj_node: Vec<usize>,
-    /// The longest step at which the switching function is sampled to bracket its roots.
-    pub(crate) scan: f64,
-}
-
-impl Mode {
-    /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.
-    pub(crate) fn exps(&self, sigma: f64) -> [C64; MAX_NODES] {
-        let mut out = [C64::new(1.0, 0.0); MAX_NODES];
-        for (i, &c) in self.conj_node.iter().enumerate() {
-            let nu = self.nodes.get(i);
-            out[i] = if c < i {
-                out[c].conj()
-            } else if nu == C64::new(0.0, 0.0) {
-                C64::new(1.0, 0.0)
-            } else {
-                super::expoly::cexp(nu * sigma)
-            };
-        }
-        out
-    }
 }
 
 /// Collects the signals of a mode and turns them into a [`Mode`].
@@ -301,7 +216,7 @@ impl Builder {
     ) -> Result<Mode, Error> {
         // Each output as a sum over distinct node sets of their divided difference times a
         // combination of sources (the signals repeat node sets many times over).
-        let mut memo: Vec<(NodeSet, ExpPoly)> = Vec::new();
+        let mut memo: Vec<(NodeSet, ExpPoly)> = Vec::with_capacity(64);
         let mut polys: Vec<Vec<(Sources, usize)>> = Vec::new();
         for signal in &self.outputs {
             let mut merged: Vec<(NodeSet, Sources)> = Vec::new();
@@ -327,7 +242,7 @@ impl Builder {
         };
         for list in &polys {
             for (_, p) in list {
-                for t in &memo[*p].1.terms {
+                for t in memo[*p].1.terms() {
                     add(&mut basis, (t.node, t.k));
                 }
             }
@@ -356,7 +271,7 @@ impl Builder {
             std::array::from_fn(|_| std::array::from_fn(|_| zeros()));
         for (o, list) in polys.iter().enumerate() {
             for (s, p) in list {
-                for t in &memo[*p].1.terms {
+                for t in memo[*p].1.terms() {
                     let b = basis.iter().position(|&x| x == (t.node, t.k)).unwrap_or(0);
                     for (slot, c) in s.iter().enumerate() {
                         if *c != ZERO {
@@ -426,6 +341,37 @@ fn plain(row: [f64; 4]) -> ([f64; 4], C64, f64) {
 /// The free mode: mass 1 an oscillator under a·sin ωt, mass 2 relaxing under f2; coordinates
 /// (u1, u2, v1, v2); left where v1 − v2 turns positive.
 pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
+    let k = p.n1 * p.n1;
+    let coordinates = [
+        plain(PICK[0]),
+        plain(PICK[1]),
+        plain(PICK[2]),
+        plain(PICK[3]),
+    ];
+    let mut rows = [[0.0; 3]; OUTPUTS];
+    rows[U1] = [1.0, 0.0, 0.0];
+    rows[V1] = [0.0, 1.0, 0.0];
+    rows[V2] = [0.0, 0.0, 1.0];
+    rows[W] = [0.0, 1.0, -1.0];
+    rows[G] = [0.0, -1.0, 1.0];
+    let lin = Linear {
+        d: 3,
+        slots: [0, 2, 3],
+        a: [[0.0, 1.0, 0.0], [-k, -p.h1, 0.0], [0.0, 0.0, -p.h2 / p.mu]],
+        harmonic: [ZERO, C64::new(0.0, -p.a), ZERO],
+        constant: [0.0, 0.0, p.f2 / p.mu],
+        rows,
+        direct_harmonic: [ZERO; OUTPUTS],
+        direct_constant: [0.0; OUTPUTS],
+    };
+    match linear::build(&lin, Kind::Free, coordinates, p, omega) {
+        Some(mode) => Ok(mode),
+        None => free_robust(p, omega),
+    }
+}
+
+/// The free mode by divided differences, whatever its exponents.
+pub(crate) fn free_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
     let mut b = Builder::new(omega);
     let k = p.n1 * p.n1;
     let [r1, r2] = quadratic_roots(-p.h1, k);
@@ -459,6 +405,42 @@ pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
 /// The locked mode of the ideal clutch: one body of mass 1 + μ with velocity v; coordinates
 /// (u1, u2, v, —); left where the contact force N = μ·dv/dt + h2·v − f2 turns negative.
 pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
+    let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
+    let mut rows = [[0.0; 3]; OUTPUTS];
+    rows[U1] = [1.0, 0.0, 0.0];
+    rows[V1] = [0.0, 1.0, 0.0];
+    rows[V2] = [0.0, 1.0, 0.0];
+    rows[G] = [-p.mu * k / m, -(p.mu * p.h1 - p.h2) / m, 0.0];
+    let mut direct_harmonic = [ZERO; OUTPUTS];
+    let mut direct_constant = [0.0; OUTPUTS];
+    direct_harmonic[G] = C64::new(0.0, -p.mu * p.a / m);
+    direct_constant[G] = -p.f2 / m;
+    let lin = Linear {
+        d: 2,
+        slots: [0, 2, 0],
+        a: [[0.0, 1.0, 0.0], [-k / m, -(p.h1 + p.h2) / m, 0.0], [0.0; 3]],
+        harmonic: [ZERO, C64::new(0.0, -p.a / m), ZERO],
+        constant: [0.0, p.f2 / m, 0.0],
+        rows,
+        direct_harmonic,
+        direct_constant,
+    };
+    match linear::build(&lin, Kind::Locked, locked_coordinates(p), p, omega) {
+        Some(mode) => Ok(mode),
+        None => locked_robust(p, omega),
+    }
+}
+
+/// The locked mode's coordinates: u1, u2 and v, the momentum average (so that a state a
+/// rounding off v1 = v2 is read consistently).
+fn locked_coordinates(p: &Params) -> [([f64; 4], C64, f64); 4] {
+    let m = 1.0 + p.mu;
+    let average = ([0.0, 0.0, 1.0 / m, p.mu / m], ZERO, 0.0);
+    [plain(PICK[0]), plain(PICK[1]), average, plain([0.0; 4])]
+}
+
+/// The locked mode by divided differences, whatever its exponents.
+pub(crate) fn locked_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
     let mut b = Builder::new(omega);
     let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
     let damping = (p.h1 + p.h2) / m;
@@ -484,10 +466,7 @@ pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
         .plus(&u1, re(-p.mu * k / m))
         .plus(&v, re(-(p.mu * p.h1 - p.h2) / m));
     b.outputs = [u1, u2, v.clone(), v, Signal::default(), contact];
-    // v is the momentum average, so that a state a rounding off v1 = v2 is read consistently.
-    let average = ([0.0, 0.0, 1.0 / m, p.mu / m], ZERO, 0.0);
-    let coordinates = [plain(PICK[0]), plain(PICK[1]), average, plain([0.0; 4])];
-    b.finish(Kind::Locked, coordinates, p, omega)
+    b.finish(Kind::Locked, locked_coordinates(p), p, omega)
 }
 
 /// The engaged mode of the penalty model, its fast relative motion taken out exactly. In
@@ -509,44 +488,139 @@ pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
         mode.response[G] = mode.response[W].clone();
         return Ok(mode);
     }
-    let (k, mu, lambda) = (p.n1 * p.n1, p.mu, p.lambda);
-    let m = 1.0 + mu;
-    let c2 = p.h1 + lambda + (p.h2 + lambda) / mu;
-    let c1 = (p.h1 * p.h2 + lambda * (p.h1 + p.h2)) / mu + k;
-    let c0 = k * (p.h2 + lambda) / mu;
-    let roots = cubic_roots(c2, c1, c0);
-    // The real root whose left eigenvector has the best-conditioned w-normalisation.
-    let det = |x: f64| x * ((p.h1 + p.h2) / m + x) + k / m;
-    let x_f = roots
-        .iter()
-        .filter(|r| r.im == 0.0 && r.re != 0.0)
-        .map(|r| r.re)
-        .max_by(|a, b| (det(*a).abs()).total_cmp(&det(*b).abs()))
-        .ok_or(NOT_SEPARABLE)?;
-    let d = det(x_f);
-    let scale = x_f * x_f + k / m + ((p.h1 + p.h2) / m).powi(2);
-    if d.is_nan() || d.abs() <= 1e-9 * scale {
-        return Err(NOT_SEPARABLE);
+    let f = Deflation::new(p, omega)?;
+    let m = 1.0 + p.mu;
+    let mut rows = [[0.0; 3]; OUTPUTS];
+    rows[U1] = [1.0, 0.0, 0.0];
+    rows[W] = [-f.l_u, -f.l_v, 1.0];
+    rows[V1] = [-f.m_w * f.l_u, 1.0 - f.m_w * f.l_v, f.m_w];
+    rows[V2] = [f.l_u / m, 1.0 + f.l_v / m, -1.0 / m];
+    rows[G] = rows[W];
+    let mut direct_harmonic = [ZERO; OUTPUTS];
+    let mut direct_constant = [0.0; OUTPUTS];
+    for (o, scale) in [(W, 1.0), (G, 1.0), (V1, f.m_w), (V2, -1.0 / m)] {
+        direct_harmonic[o] = -f.l_harm * scale;
+        direct_constant[o] = -f.l_1 * scale;
     }
-    let (m_w, a_vw) = (mu / m, -(p.h1 * mu - p.h2) / (m * m));
-    let l_u = k * (-p.h2 / mu - x_f) / d;
-    let l_v = -(x_f * (p.h1 - p.h2 / mu) + k) / d;
-    // The load's part of l: l_f·(R_f − x_f I) = −(l_mech·G), R_f the rotation of (sin, cos).
-    let g_s = l_v * p.a / m + p.a;
-    let g_1 = l_v * p.f2 / m - p.f2 / mu;
-    let denom = omega * omega + x_f * x_f;
-    let (l_s, l_c, l_1) = (g_s * x_f / denom, g_s * omega / denom, g_1 / x_f);
-    // l_f·f(σ) = Re(Z·(l_c − i·l_s)·e^{iωσ}) + l_1.
-    let l_harm = C64::new(l_c, -l_s);
+    let lin = Linear {
+        d: 3,
+        slots: [0, 2, 3],
+        a: [
+            [f.slow[0][0], f.slow[0][1], f.m_w],
+            [f.slow[1][0], f.slow[1][1], f.a_vw],
+            [0.0, 0.0, f.x_f],
+        ],
+        harmonic: [
+            -f.l_harm * f.m_w,
+            -f.l_harm * f.a_vw + C64::new(0.0, -p.a / m),
+            ZERO,
+        ],
+        constant: [-f.m_w * f.l_1, -f.a_vw * f.l_1 + p.f2 / m, 0.0],
+        rows,
+        direct_harmonic,
+        direct_constant,
+    };
+    match linear::build(&lin, Kind::Engaged, f.coordinates(p), p, omega) {
+        Some(mode) => Ok(mode),
+        None => engaged_robust_with(p, omega, &f),
+    }
+}
 
+/// The engaged mode's split into its fast relative motion and the slow rest.
+struct Deflation {
+    /// The fast real eigenvalue.
+    x_f: f64,
+    /// The left eigenvector's parts on u1, V and on the load (sin, cos, 1).
+    l_u: f64,
+    l_v: f64,
+    l_harm: C64,
+    l_1: f64,
+    /// w's coefficients in u1' and V'.
+    m_w: f64,
+    a_vw: f64,
+    /// The slow block on (u1, V), w replaced by η − l·(the rest).
+    slow: [[f64; 2]; 2],
+}
+
+impl Deflation {
+    fn new(p: &Params, omega: f64) -> Result<Self, Error> {
+        let (k, mu, lambda) = (p.n1 * p.n1, p.mu, p.lambda);
+        let m = 1.0 + mu;
+        let c2 = p.h1 + lambda + (p.h2 + lambda) / mu;
+        let c1 = (p.h1 * p.h2 + lambda * (p.h1 + p.h2)) / mu + k;
+        let c0 = k * (p.h2 + lambda) / mu;
+        let roots = cubic_roots(c2, c1, c0);
+        // The real root whose left eigenvector has the best-conditioned w-normalisation.
+        let det = |x: f64| x * ((p.h1 + p.h2) / m + x) + k / m;
+        let x_f = roots
+            .iter()
+            .filter(|r| r.im == 0.0 && r.re != 0.0)
+            .map(|r| r.re)
+            .max_by(|a, b| (det(*a).abs()).total_cmp(&det(*b).abs()))
+            .ok_or(NOT_SEPARABLE)?;
+        let d = det(x_f);
+        let scale = x_f * x_f + k / m + ((p.h1 + p.h2) / m).powi(2);
+        if d.is_nan() || d.abs() <= 1e-9 * scale {
+            return Err(NOT_SEPARABLE);
+        }
+        let (m_w, a_vw) = (mu / m, -(p.h1 * mu - p.h2) / (m * m));
+        let l_u = k * (-p.h2 / mu - x_f) / d;
+        let l_v = -(x_f * (p.h1 - p.h2 / mu) + k) / d;
+        // The load's part of l: l_f·(R_f − x_f I) = −(l_mech·G), R_f the rotation of (sin, cos).
+        let g_s = l_v * p.a / m + p.a;
+        let g_1 = l_v * p.f2 / m - p.f2 / mu;
+        let denom = omega * omega + x_f * x_f;
+        let (l_s, l_c, l_1) = (g_s * x_f / denom, g_s * omega / denom, g_1 / x_f);
+        let slow = [
+            [-m_w * l_u, 1.0 - m_w * l_v],
+            [-k / m - a_vw * l_u, -(p.h1 + p.h2) / m - a_vw * l_v],
+        ];
+        Ok(Self {
+            x_f,
+            l_u,
+            l_v,
+            // l_f·f(σ) = Re(Z·(l_c − i·l_s)·e^{iωσ}) + l_1.
+            l_harm: C64::new(l_c, -l_s),
+            l_1,
+            m_w,
+            a_vw,
+            slow,
+        })
+    }
+
+    /// The coordinates (u1, u2, V, η) from a state: V = (v1 + μ·v2)/(1 + μ) and
+    /// η = w + l_u·u1 + l_V·V + l_f·f(t₀).
+    fn coordinates(&self, p: &Params) -> [([f64; 4], C64, f64); 4] {
+        let m = 1.0 + p.mu;
+        let eta_row = [
+            self.l_u,
+            0.0,
+            1.0 + self.l_v / m,
+            -1.0 + self.l_v * p.mu / m,
+        ];
+        [
+            plain(PICK[0]),
+            plain(PICK[1]),
+            ([0.0, 0.0, 1.0 / m, p.mu / m], ZERO, 0.0),
+            (eta_row, self.l_harm, self.l_1),
+        ]
+    }
+}
+
+/// The engaged mode by divided differences, whatever its exponents.
+#[cfg(test)]
+pub(crate) fn engaged_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
+    engaged_robust_with(p, omega, &Deflation::new(p, omega)?)
+}
+
+fn engaged_robust_with(p: &Params, omega: f64, f: &Deflation) -> Result<Mode, Error> {
+    let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
+    let (m_w, a_vw, l_u, l_v) = (f.m_w, f.a_vw, f.l_u, f.l_v);
     let mut b = Builder::new(omega);
-    let fast = b.node(re(x_f));
+    let fast = b.node(re(f.x_f));
     let eta = Signal::part(source(3, re(1.0)), &[fast]);
-    let load_part = b.harmonic(l_harm).plus(&b.constant(l_1), re(1.0));
-    let slow = [
-        [-m_w * l_u, 1.0 - m_w * l_v],
-        [-k / m - a_vw * l_u, -(p.h1 + p.h2) / m - a_vw * l_v],
-    ];
+    let load_part = b.harmonic(f.l_harm).plus(&b.constant(f.l_1), re(1.0));
+    let slow = f.slow;
     let [r1, r2] = quadratic_roots(
         slow[0][0] + slow[1][1],
         slow[0][0] * slow[1][1] - slow[0][1] * slow[1][0],
@@ -569,15 +643,8 @@ pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
     let v2 = v.plus(&w, re(-1.0 / m));
     let u2 = b.held(1).plus(&v2.integral(b.zero), re(1.0));
     b.outputs = [u1, u2, v1, v2, w.clone(), w];
-    // η = w + l_u·u1 + l_V·V + l_f·f(t₀), V = (v1 + μ·v2)/(1 + μ).
-    let eta_row = [l_u, 0.0, 1.0 + l_v / m, -1.0 + l_v * mu / m];
-    let coordinates = [
-        plain(PICK[0]),
-        plain(PICK[1]),
-        ([0.0, 0.0, 1.0 / m, mu / m], ZERO, 0.0),
-        (eta_row, l_harm, l_1),
-    ];
-    b.finish(Kind::Engaged, coordinates, p, omega)
+    let _ = k;
+    b.finish(Kind::Engaged, f.coordinates(p), p, omega)
 }
 
 #[cfg(test)]

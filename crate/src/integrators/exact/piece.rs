@@ -4,7 +4,7 @@
 use nalgebra::Matrix3;
 
 use super::expoly::{cexp, integral_of_exp, C64};
-use super::modes::{Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, U1, U2, V1, V2, W};
+use super::mode::{Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, U1, U2, V1, V2, W};
 
 /// The most bisection or Newton iterations spent on one root.
 const MAX_ROOT_ITERATIONS: u64 = 100;
@@ -243,15 +243,28 @@ impl<'m> Piece<'m> {
             v1_sin += (c * (up * plus + down * minus)).re;
         }
         // The quadratic integrals share the integrals of the basis' pairwise products; only
-        // the terms the velocities use take part.
+        // the terms the velocities use take part, and w² only where the coupling dissipates.
+        let outputs: &[usize] = if mode.kind == Kind::Engaged {
+            &[V1, V2, W]
+        } else {
+            &[V1, V2]
+        };
         let mut sq = [0.0; 3];
         for (i, &s) in mode.velocity_terms.iter().enumerate() {
             for &t in &mode.velocity_terms[i..] {
-                let (es, et) = (exps[mode.basis[s].0], exps[mode.basis[t].0]);
-                let pair = power_integral(power(s) + power(t), nu(s) + nu(t), tau, es * et);
                 let weight = if s == t { 1.0 } else { 2.0 };
-                for (acc, o) in sq.iter_mut().zip([V1, V2, W]) {
-                    *acc += weight * (self.out[o][s] * self.out[o][t] * pair).re;
+                let mut products = [ZERO; 3];
+                for (p, &o) in products.iter_mut().zip(outputs) {
+                    *p = self.out[o][s] * self.out[o][t];
+                }
+                if products.iter().all(|p| *p == ZERO) {
+                    continue;
+                }
+                let (es, et) = (exps[mode.basis[s].0], exps[mode.basis[t].0]);
+                let pair =
+                    power_integral(power(s) + power(t), nu(s) + nu(t), tau, es * et) * weight;
+                for (acc, p) in sq.iter_mut().zip(products) {
+                    *acc += (p * pair).re;
                 }
             }
         }
@@ -280,13 +293,15 @@ impl<'m> Piece<'m> {
 /// ∫₀^τ σᵏ·e^{zσ} dσ, given e^{zτ}: the closed form for k = 0, the upward recursion
 /// Iₖ = (τᵏe^{zτ} − k·Iₖ₋₁)/z where it is stable (|zτ| beyond 2k + 2), and composite
 /// Gauss–Legendre otherwise (only confluent modes have k > 0).
+#[inline]
 fn power_integral(k: usize, z: C64, tau: f64, exp_tau: C64) -> C64 {
     if k == 0 {
-        let x = z * tau;
-        if x.norm() < 0.5 {
+        let n = z.norm_sqr();
+        if n * tau * tau < 0.25 {
             return integral_of_exp(z, tau);
         }
-        return (exp_tau - 1.0) / z;
+        // (e^{zτ} − 1)/z, the division written as a product with conj(z)/|z|².
+        return (exp_tau - 1.0) * (z.conj() / n);
     }
     if (z * tau).norm() >= 2.0 * k as f64 + 2.0 {
         let mut i = (exp_tau - 1.0) / z;
@@ -330,7 +345,7 @@ fn gauss_legendre(k: usize, z: C64, tau: f64) -> C64 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::modes::{engaged, free, locked, Kind};
+    use super::super::modes::{engaged, engaged_robust, free, free_robust, locked, locked_robust};
     use super::*;
     use crate::known::paper;
     use crate::model::params::Params;
@@ -413,6 +428,65 @@ mod tests {
                 0.7,
             ),
         ]
+    }
+
+    /// The fast construction by eigen-decomposition and the robust one by divided differences
+    /// give the same motion wherever the fast one applies.
+    #[test]
+    fn the_fast_and_the_robust_modes_agree() {
+        let mut sets = crate::known::sensible();
+        sets.push(("paper", paper()));
+        for (name, p) in sets {
+            for omega in [0.2, 0.9, 2.7] {
+                let pairs = [
+                    (free(&p, omega).unwrap(), free_robust(&p, omega).unwrap()),
+                    (
+                        engaged(&p, omega).unwrap(),
+                        engaged_robust(&p, omega).unwrap(),
+                    ),
+                    (
+                        locked(&p, omega).unwrap(),
+                        locked_robust(&p, omega).unwrap(),
+                    ),
+                ];
+                for (fast, robust) in &pairs {
+                    assert!(
+                        fast.basis.len() < robust.basis.len() + 4,
+                        "{name}: the fast way was not taken"
+                    );
+                    let start = [
+                        0.2,
+                        0.5,
+                        -0.1,
+                        if fast.kind == Kind::Locked { -0.1 } else { 0.3 },
+                    ];
+                    let (a, b) = (
+                        Piece::new(fast, 0.7, start, omega),
+                        Piece::new(robust, 0.7, start, omega),
+                    );
+                    for sigma in [0.0, 0.3, 2.0, 7.0] {
+                        let (x, y) = (a.state(sigma), b.state(sigma));
+                        for i in 0..4 {
+                            assert!(
+                                (x[i] - y[i]).abs() <= 1e-12 * (1.0 + y[i].abs()),
+                                "{name}, ω = {omega}, {:?}, σ = {sigma}: {x:?} vs {y:?}",
+                                fast.kind
+                            );
+                        }
+                        let (ga, gb) =
+                            (a.switching(&a.values(sigma)), b.switching(&b.values(sigma)));
+                        assert!((ga.0 - gb.0).abs() <= 1e-12 * (1.0 + gb.0.abs()));
+                        let (ia, ib) = (a.integrals(sigma, omega), b.integrals(sigma, omega));
+                        for i in 0..4 {
+                            assert!(
+                                (ia[i] - ib[i]).abs() <= 1e-12 * (1.0 + ib[i].abs()),
+                                "{name}: integral {i}: {ia:?} vs {ib:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]

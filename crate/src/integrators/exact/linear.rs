@@ -1,0 +1,212 @@
+//! The fast way to a mode's solution, for the usual case where its exponents are well apart:
+//! the eigen-decomposition of the mode's matrix, written out. Each coordinate's response is a
+//! sum of e^{λσ} over the eigenvalues λ, the harmonic input's adds e^{iωσ} (divided by iω − λ)
+//! and the constant input's 1 (divided by −λ); u2 integrates v2 term by term. This is what the
+//! divided differences of `modes.rs` reduce to when no two exponents are close, at a fraction
+//! of their cost; where two are close, `modes.rs` builds the mode its robust way instead.
+
+use nalgebra::{Matrix2, Matrix3};
+
+use super::expoly::{Nodes, C64};
+use super::mode::{Kind, Mode, CONST, HARM, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W};
+use crate::model::params::Params;
+
+/// Exponents closer than this (times the period) take the robust way.
+const GAP: f64 = 0.05;
+
+const ZERO: C64 = C64::new(0.0, 0.0);
+
+/// A mode as a linear system: its dynamic coordinates (at most three, the last decoupled
+/// from nothing but driving the first two), their inputs, and the outputs as rows over them.
+pub(crate) struct Linear {
+    /// How many dynamic coordinates, and the source slot of each.
+    pub(crate) d: usize,
+    pub(crate) slots: [usize; 3],
+    /// The mode's matrix: a 2×2 block on the first two coordinates, and for d = 3 a third
+    /// coordinate with its own rate that drives them (row 3 is (0, 0, a₃₃)).
+    pub(crate) a: [[f64; 3]; 3],
+    /// The input Re(Z·h·e^{iωσ}) + c on each coordinate.
+    pub(crate) harmonic: [C64; 3],
+    pub(crate) constant: [f64; 3],
+    /// Each output (except u2, which integrates v2) as a row over the coordinates, plus the
+    /// load's own harmonic and constant parts where it enters directly.
+    pub(crate) rows: [[f64; 3]; OUTPUTS],
+    pub(crate) direct_harmonic: [C64; OUTPUTS],
+    pub(crate) direct_constant: [f64; OUTPUTS],
+}
+
+/// The roots of x² − trace·x + det, the larger in magnitude first and the other from Vieta's
+/// product, so that neither loses digits.
+pub(crate) fn quadratic_roots(trace: f64, det: f64) -> [C64; 2] {
+    let disc = trace * trace - 4.0 * det;
+    if disc >= 0.0 {
+        let s = disc.sqrt();
+        let big = 0.5 * (trace + if trace >= 0.0 { s } else { -s });
+        if big == 0.0 {
+            return [C64::new(0.0, 0.0); 2];
+        }
+        [C64::new(big, 0.0), C64::new(det / big, 0.0)]
+    } else {
+        let im = 0.5 * (-disc).sqrt();
+        [C64::new(0.5 * trace, im), C64::new(0.5 * trace, -im)]
+    }
+}
+
+/// The mode by eigen-decomposition, or `None` where two of its exponents (eigenvalues, ±iω,
+/// 0) are within [`GAP`]/T of each other.
+pub(crate) fn build(
+    lin: &Linear,
+    kind: Kind,
+    coordinates: [([f64; 4], C64, f64); 4],
+    params: &Params,
+    omega: f64,
+) -> Option<Mode> {
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let d = lin.d;
+    let a = &lin.a;
+    let [r1, r2] = quadratic_roots(a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+    let lambda: Vec<C64> = if d == 3 {
+        vec![r1, r2, C64::new(a[2][2], 0.0)]
+    } else {
+        vec![r1, r2]
+    };
+    let iw = C64::new(0.0, omega);
+    let all: Vec<C64> = lambda.iter().copied().chain([iw, -iw, ZERO]).collect();
+    for (i, x) in all.iter().enumerate() {
+        for y in &all[i + 1..] {
+            if (x - y).norm() * period < GAP {
+                return None;
+            }
+        }
+    }
+    // Eigenvectors: of the 2×2 block for r₁, r₂ (whichever of its rows gives the better
+    // conditioned vector), and for the third rate the block's response to its drive.
+    let m = |i: usize, j: usize| C64::new(a[i][j], 0.0);
+    let pair = |r: C64| -> [C64; 3] {
+        let first = [m(0, 1), r - m(0, 0), ZERO];
+        let second = [r - m(1, 1), m(1, 0), ZERO];
+        let norm = |v: &[C64; 3]| v[0].norm_sqr() + v[1].norm_sqr();
+        if norm(&first) >= norm(&second) {
+            first
+        } else {
+            second
+        }
+    };
+    let mut vectors = vec![pair(r1), pair(r2)];
+    if d == 3 {
+        let x = lambda[2];
+        let block = Matrix2::new(x - m(0, 0), -m(0, 1), -m(1, 0), x - m(1, 1));
+        let drive = nalgebra::Vector2::new(m(0, 2), m(1, 2));
+        let v = block.try_inverse()? * drive;
+        vectors.push([v[0], v[1], C64::new(1.0, 0.0)]);
+    }
+    // The inverse of the eigenvector matrix: the modal coordinates of each unit coordinate.
+    let mut full = Matrix3::<C64>::identity();
+    for (col, v) in vectors.iter().enumerate() {
+        for row in 0..d {
+            full[(row, col)] = v[row];
+        }
+    }
+    let inverse = full.try_inverse()?;
+    let modal = |g: &[C64; 3]| -> Vec<C64> {
+        (0..d)
+            .map(|m| (0..d).map(|j| inverse[(m, j)] * g[j]).sum())
+            .collect()
+    };
+
+    let mut nodes = Nodes::new(period);
+    let lam: Vec<usize> = lambda.iter().map(|&x| nodes.index(x)).collect();
+    let (n_iw, n_miw, n_zero) = (nodes.index(iw), nodes.index(-iw), nodes.index(ZERO));
+    let mut basis: Vec<(usize, usize)> = (0..nodes.len()).map(|n| (n, 0)).collect();
+    basis.push((n_zero, 1));
+    let term = |node: usize, k: usize| basis.iter().position(|&t| t == (node, k)).unwrap_or(0);
+    let zeros = || vec![ZERO; basis.len()];
+    let mut response: [[Vec<C64>; SOURCES]; OUTPUTS] =
+        std::array::from_fn(|_| std::array::from_fn(|_| zeros()));
+
+    for (o, out) in response.iter_mut().enumerate() {
+        if o == U2 {
+            continue;
+        }
+        let row = &lin.rows[o];
+        // The output's part along each eigenvector.
+        let along: Vec<C64> = (0..d)
+            .map(|mi| (0..d).map(|i| vectors[mi][i] * row[i]).sum())
+            .collect();
+        for (j, &slot) in lin.slots[..d].iter().enumerate() {
+            for mi in 0..d {
+                out[slot][term(lam[mi], 0)] += along[mi] * inverse[(mi, j)];
+            }
+        }
+        // The harmonic input: e[λ, iω] = (e^{iωσ} − e^{λσ})/(iω − λ) along each eigenvector.
+        let gh = modal(&lin.harmonic);
+        let g0 = modal(&lin.constant.map(|c| C64::new(c, 0.0)));
+        for mi in 0..d {
+            let h = along[mi] * gh[mi] / (iw - lambda[mi]);
+            out[HARM][term(n_iw, 0)] += h;
+            out[HARM][term(lam[mi], 0)] -= h;
+            // The constant input: e[λ, 0] = (e^{λσ} − 1)/λ.
+            let c = along[mi] * g0[mi] / lambda[mi];
+            out[CONST][term(lam[mi], 0)] += c;
+            out[CONST][term(n_zero, 0)] -= c;
+        }
+        out[HARM][term(n_iw, 0)] += lin.direct_harmonic[o];
+        out[CONST][term(n_zero, 0)] += C64::new(lin.direct_constant[o], 0.0);
+    }
+    // u2 = u2(0) + ∫v2: each e^{νσ} integrates to (e^{νσ} − 1)/ν, the constant to σ.
+    response[U2][1][term(n_zero, 0)] = C64::new(1.0, 0.0);
+    let v2_all = response[V2].clone();
+    for (s, v2) in v2_all.iter().enumerate() {
+        for (t, c) in v2.iter().enumerate() {
+            let (node, k) = basis[t];
+            if *c == ZERO || k != 0 {
+                continue;
+            }
+            if node == n_zero {
+                response[U2][s][term(n_zero, 1)] += *c;
+            } else {
+                let nu = nodes.get(node);
+                response[U2][s][t] += c / nu;
+                response[U2][s][term(n_zero, 0)] -= c / nu;
+            }
+        }
+    }
+    let conj_node: Vec<usize> = (0..nodes.len())
+        .map(|i| {
+            let target = nodes.get(i).conj();
+            (0..nodes.len())
+                .find(|&j| nodes.get(j) == target)
+                .unwrap_or(i)
+        })
+        .collect();
+    let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
+    let _ = n_miw;
+    let velocity_terms: Vec<usize> = (0..basis.len())
+        .filter(|&t| basis[t].1 == 0)
+        .filter(|&t| {
+            [V1, V2, W].iter().any(|&o| {
+                response[o]
+                    .iter()
+                    .any(|r| r[t] != ZERO || r[conj[t]] != ZERO)
+            })
+        })
+        .collect();
+    debug_assert!(basis.len() <= MAX_TERMS);
+    let fastest = lambda
+        .iter()
+        .map(|x| x.im.abs())
+        .fold(omega, f64::max)
+        .max(params.n1);
+    let scan = (0.5 / fastest).min(period / 16.0);
+    Some(Mode {
+        kind,
+        nodes,
+        basis,
+        conj,
+        response,
+        coordinates,
+        velocity_terms,
+        conj_node,
+        scan,
+    })
+}

@@ -1,0 +1,77 @@
+//! A solved mode: the basis of terms σᵏe^{νσ} over its exponents, and each output's response
+//! to each source (the mode's coordinates, the harmonic input, the constant input) as
+//! coefficients over that basis. Built by `modes.rs` (robustly) or `linear.rs` (fast).
+
+use super::expoly::{Nodes, C64};
+
+/// Output indices.
+pub(crate) const U1: usize = 0;
+pub(crate) const U2: usize = 1;
+pub(crate) const V1: usize = 2;
+pub(crate) const V2: usize = 3;
+pub(crate) const W: usize = 4;
+/// The switching function: the mode is left where it turns negative.
+pub(crate) const G: usize = 5;
+pub(crate) const OUTPUTS: usize = 6;
+
+/// Source slots: the mode's coordinates (at most four), the harmonic input and the constant.
+pub(crate) const HARM: usize = 4;
+pub(crate) const CONST: usize = 5;
+pub(crate) const SOURCES: usize = 6;
+
+/// The most exponents and basis terms a mode may have (the hot loops keep them on the stack).
+/// A mode has at most seven exponents; only confluent ones have powers of σ beyond the first.
+pub(crate) const MAX_NODES: usize = 12;
+pub(crate) const MAX_TERMS: usize = 48;
+
+/// The coupling modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Kind {
+    /// The masses move apart (penalty model with du1/dt ≤ du2/dt, or the clutch released).
+    Free,
+    /// The penalty damper acts (du1/dt > du2/dt).
+    Engaged,
+    /// The ideal clutch holds the masses together.
+    Locked,
+}
+
+/// One mode, solved: the basis of terms, and each output's response to each source.
+#[derive(Debug, Clone)]
+pub(crate) struct Mode {
+    pub(crate) kind: Kind,
+    pub(crate) nodes: Nodes,
+    /// The basis: (node, power of σ).
+    pub(crate) basis: Vec<(usize, usize)>,
+    /// The index of each term's complex conjugate in the basis.
+    pub(crate) conj: Vec<usize>,
+    /// `response[o][s]`: output o's coefficients over the basis for source slot s.
+    pub(crate) response: [[Vec<C64>; SOURCES]; OUTPUTS],
+    /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
+    /// Re(Z·harmonic) + constant.
+    pub(crate) coordinates: [([f64; 4], C64, f64); 4],
+    /// The basis terms the velocities (v1, v2, w) use, the only ones the quadratic integrals
+    /// need.
+    pub(crate) velocity_terms: Vec<usize>,
+    /// For each node, the index of its complex conjugate.
+    pub(crate) conj_node: Vec<usize>,
+    /// The longest step at which the switching function is sampled to bracket its roots.
+    pub(crate) scan: f64,
+}
+
+impl Mode {
+    /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.
+    pub(crate) fn exps(&self, sigma: f64) -> [C64; MAX_NODES] {
+        let mut out = [C64::new(1.0, 0.0); MAX_NODES];
+        for (i, &c) in self.conj_node.iter().enumerate() {
+            let nu = self.nodes.get(i);
+            out[i] = if c < i {
+                out[c].conj()
+            } else if nu == C64::new(0.0, 0.0) {
+                C64::new(1.0, 0.0)
+            } else {
+                super::expoly::cexp(nu * sigma)
+            };
+        }
+        out
+    }
+}
