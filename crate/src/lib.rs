@@ -2,7 +2,8 @@
 //! through a one-way coupling, integrated by Newmark's constant-average-acceleration method.
 //!
 //! Entry points: [`characteristics`](fn@characteristics) at one ω, [`sweep`](fn@sweep) over a
-//! grid of ω, [`history`](fn@history) for time histories. Every one validates its input and
+//! grid of ω, [`map`](fn@map) over two parameters, [`history`](fn@history) for time
+//! histories. Every one validates its input and
 //! returns [`Error`] rather than panic. [`Params::from_input`] and [`Settings::from_input`]
 //! read loosely typed input (JavaScript objects, JSON) strictly: an unknown field or a value of
 //! the wrong type is refused, naming it.
@@ -24,6 +25,7 @@ pub mod wasm;
 
 pub use analysis::characteristics::Characteristics;
 pub use analysis::history::{history, History, MAX_SAMPLES};
+pub use analysis::map::{map, map_row, Axis, Map, MapAxis, MapSpec, AXIS_NAMES, MAX_MAP_POINTS};
 pub use analysis::steady::{characteristics, characteristics_from, WarmStart};
 pub use analysis::sweep::{sweep, sweep_omegas, Grid, Sweep, MAX_POINTS};
 pub use model::error::Error;

@@ -109,9 +109,10 @@ impl Sweep {
     }
 }
 
-/// Continuation along a line of steady states: the next start predicted from the last two
-/// orbits by a secant (from the last one alone after the first), so that a point costs the
-/// few Newton periods its own change needs rather than those from the initial conditions.
+/// Continuation along a line of steady states: the next start extrapolated from the last
+/// orbits (by the parabola through the last three, the line through two, or the last one
+/// alone), so that a point costs the few Newton periods its own change needs rather than those
+/// from the initial conditions.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Continuation {
     last: Vec<(f64, WarmStart)>,
@@ -120,22 +121,31 @@ pub(crate) struct Continuation {
 impl Continuation {
     /// The start for the point at `x` along the line, if any orbit is known.
     pub(crate) fn predict(&self, x: f64) -> Option<WarmStart> {
-        match self.last.as_slice() {
-            [] => None,
-            [(_, only)] => Some(*only),
-            [.., (x0, a), (x1, b)] => {
-                let f = (x - x1) / (x1 - x0);
-                if !f.is_finite() || f.abs() > 2.0 {
-                    return Some(*b);
-                }
-                // The periodic part (u1, du1/dt, du2/dt) extrapolated; u2 does not matter.
-                let mut out = *b;
-                for i in [0, 2, 3] {
-                    out[i] = b[i] + f * (b[i] - a[i]);
-                }
-                Some(out)
-            }
+        let (&(x_last, last), known) = self.last.split_last()?;
+        // Lagrange weights of the known points at x; only nearby extrapolation is trusted.
+        let xs: Vec<f64> = self.last.iter().map(|(x, _)| *x).collect();
+        let spacing = (x_last - known.last().map_or(x_last, |k| k.0)).abs();
+        let near = (x - x_last).abs() <= 2.0 * spacing;
+        if known.is_empty() || !near {
+            return Some(last);
         }
+        let weights: Vec<f64> = (0..xs.len())
+            .map(|i| {
+                (0..xs.len())
+                    .filter(|&j| j != i)
+                    .map(|j| (x - xs[j]) / (xs[i] - xs[j]))
+                    .product()
+            })
+            .collect();
+        if weights.iter().any(|w| !w.is_finite()) {
+            return Some(last);
+        }
+        // The periodic part (u1, du1/dt, du2/dt) extrapolated; u2 does not matter.
+        let mut out = last;
+        for c in [0, 2, 3] {
+            out[c] = self.last.iter().zip(&weights).map(|((_, s), w)| w * s[c]).sum();
+        }
+        Some(out)
     }
 
     /// Records the converged orbit at `x`; a point that did not converge breaks the line.
@@ -144,7 +154,7 @@ impl Continuation {
             self.last.clear();
             return;
         }
-        if self.last.len() == 2 {
+        if self.last.len() == 3 {
             self.last.remove(0);
         }
         self.last.push((x, end));

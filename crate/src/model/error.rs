@@ -78,6 +78,36 @@ pub enum Error {
         /// Why, in words.
         what: &'static str,
     },
+    /// A map's axis runs backwards or nowhere.
+    #[error(
+        "the map's {axis} axis must run from a smaller value to a larger one, got {min} … {max}"
+    )]
+    BadAxisRange {
+        /// "x" or "y".
+        axis: &'static str,
+        /// Its first value.
+        min: f64,
+        /// Its last value.
+        max: f64,
+    },
+    /// A logarithmic map axis reaches zero or below.
+    #[error("a logarithmic {axis} axis must stay above 0, got {axis}-min = {min}")]
+    LogThroughZero {
+        /// "x" or "y".
+        axis: &'static str,
+        /// Its first value.
+        min: f64,
+    },
+    /// A map's two axes set the same parameter.
+    #[error(
+        "the map's axes must set two different parameters, got {x} and {y} (h sets both h1 and h2)"
+    )]
+    SameAxis {
+        /// The x parameter.
+        x: &'static str,
+        /// The y parameter.
+        y: &'static str,
+    },
     /// A sweep's range is empty or reversed.
     #[error("the ω range must satisfy 0 < omega_min ≤ omega_max, got {min} … {max}")]
     BadRange {

@@ -4,7 +4,8 @@ use std::fmt::Write as _;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use vibromotor::{
-    characteristics, history, Characteristics, Grid, Initial, Method, Model, Params, Settings,
+    characteristics, history, map_row, Axis, Characteristics, Grid, Initial, Map, MapAxis, MapSpec,
+    Method, Model, Params, Settings,
 };
 
 /// Exit code for invalid arguments, as for clap's own usage errors.
@@ -49,6 +50,41 @@ enum Command {
         /// Most rows printed (the run is sampled evenly).
         #[arg(long, default_value_t = 100_000)]
         max_samples: usize,
+        #[command(flatten)]
+        system: System,
+        #[arg(long, value_enum, default_value = "csv")]
+        format: Format,
+    },
+    /// Characteristics over a grid of two parameters (rows of y, each a line of x), on every
+    /// core: CSV columns x, y, then the characteristics.
+    Map {
+        /// The parameter along a row.
+        #[arg(long, value_enum)]
+        x: AxisArg,
+        #[arg(long, allow_negative_numbers = true)]
+        x_min: f64,
+        #[arg(long, allow_negative_numbers = true)]
+        x_max: f64,
+        #[arg(long, default_value_t = 50)]
+        x_points: usize,
+        /// Logarithmic spacing along x.
+        #[arg(long)]
+        x_log: bool,
+        /// The parameter from row to row.
+        #[arg(long, value_enum)]
+        y: AxisArg,
+        #[arg(long, allow_negative_numbers = true)]
+        y_min: f64,
+        #[arg(long, allow_negative_numbers = true)]
+        y_max: f64,
+        #[arg(long, default_value_t = 50)]
+        y_points: usize,
+        /// Logarithmic spacing along y.
+        #[arg(long)]
+        y_log: bool,
+        /// The excitation frequency where neither axis is ω.
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+        omega: f64,
         #[command(flatten)]
         system: System,
         #[arg(long, value_enum, default_value = "csv")]
@@ -113,6 +149,36 @@ struct System {
     /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision).
     #[arg(long, value_enum, default_value = "newmark")]
     method: MethodArg,
+}
+
+/// A map's axis: the parameter names of the engine's `Axis`.
+#[derive(Clone, Copy, ValueEnum)]
+enum AxisArg {
+    Omega,
+    Mu,
+    H1,
+    H2,
+    H,
+    N1,
+    A,
+    F2,
+    Lambda,
+}
+
+impl AxisArg {
+    fn axis(self) -> Axis {
+        match self {
+            AxisArg::Omega => Axis::Omega,
+            AxisArg::Mu => Axis::Mu,
+            AxisArg::H1 => Axis::H1,
+            AxisArg::H2 => Axis::H2,
+            AxisArg::H => Axis::H,
+            AxisArg::N1 => Axis::N1,
+            AxisArg::A => Axis::A,
+            AxisArg::F2 => Axis::F2,
+            AxisArg::Lambda => Axis::Lambda,
+        }
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -235,8 +301,99 @@ fn print_records(records: &[Characteristics], format: Format) -> String {
     out
 }
 
+/// A map computed with its rows spread over every core.
+fn run_map(
+    spec: &MapSpec,
+    omega: f64,
+    system: &System,
+    format: Format,
+) -> Result<String, vibromotor::Error> {
+    use rayon::prelude::*;
+    let (params, settings) = (system.params(), system.settings());
+    spec.validate(&params, omega)?;
+    let rows: Vec<vibromotor::Sweep> = (0..spec.y.points)
+        .into_par_iter()
+        .map(|j| map_row(&params, omega, spec, &settings, j))
+        .collect::<Result<_, _>>()?;
+    let mut map = Map {
+        x: spec.x.values(),
+        y: spec.y.values(),
+        ..Map::default()
+    };
+    for row in &rows {
+        map.push_row(row);
+    }
+    let unsteady = map.converged.iter().filter(|&&c| !c).count();
+    if unsteady > 0 {
+        eprintln!(
+            "vibromotor: warning: {unsteady} of {} cells reached no steady state",
+            map.converged.len()
+        );
+    }
+    if format == Format::Json {
+        let doc = serde_json::json!({ "spec": spec, "omega": omega, "map": map });
+        return Ok(serde_json::to_string(&doc).unwrap_or_default());
+    }
+    let mut out = format!(
+        "{},{},mean_v2,a_n,a_v,eta,energy_residual,periods,converged",
+        spec.x.axis.name(),
+        spec.y.axis.name()
+    );
+    let nx = map.x.len();
+    for (j, y) in map.y.iter().enumerate() {
+        for (i, x) in map.x.iter().enumerate() {
+            let k = j * nx + i;
+            let _ = write!(
+                out,
+                "\n{x:?},{y:?},{:?},{:?},{:?},{:?},{:?},{},{}",
+                map.mean_v2[k],
+                map.a_n[k],
+                map.a_v[k],
+                map.eta[k],
+                map.energy_residual[k],
+                map.periods[k],
+                map.converged[k]
+            );
+        }
+    }
+    Ok(out)
+}
+
 fn run(cli: Cli) -> Result<String, vibromotor::Error> {
     match cli.command {
+        Command::Map {
+            x,
+            x_min,
+            x_max,
+            x_points,
+            x_log,
+            y,
+            y_min,
+            y_max,
+            y_points,
+            y_log,
+            omega,
+            system,
+            format,
+        } => {
+            let spec = MapSpec {
+                x: MapAxis {
+                    axis: x.axis(),
+                    min: x_min,
+                    max: x_max,
+                    points: x_points,
+                    log: x_log,
+                },
+                y: MapAxis {
+                    axis: y.axis(),
+                    min: y_min,
+                    max: y_max,
+                    points: y_points,
+                    log: y_log,
+                },
+            };
+            run_map(&spec, omega, &system, format)
+        }
         Command::Characteristics {
             omega,
             system,
