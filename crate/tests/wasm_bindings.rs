@@ -151,3 +151,57 @@ fn the_simulator_compares_newmark_with_the_exact_motion() {
     let e = sim.set_comparison("methods").unwrap_err();
     assert!(message(e).contains("\"methods\""));
 }
+
+#[wasm_bindgen_test]
+fn map_rows_come_from_the_workers_function_as_the_engine_computes_them() {
+    let spec = r#"{"x": {"axis": "omega", "min": 0.5, "max": 3, "points": 4},
+                   "y": {"axis": "mu", "min": 0.5, "max": 4, "points": 3, "log": true}}"#;
+    let exact = js(r#"{"method": "exact"}"#);
+    let all =
+        vibromotor::wasm::map_packed(JsValue::NULL, exact.clone(), 1.0, js(spec), 0, 3).unwrap();
+    assert_eq!(all.len(), 7 * 12 + 1);
+    let tail = vibromotor::wasm::map_packed(JsValue::NULL, exact, 1.0, js(spec), 2, 3).unwrap();
+    // The last row alone equals the last row of the whole: rows are independent.
+    for b in 0..7 {
+        assert_eq!(&tail[b * 4..b * 4 + 4], &all[b * 12 + 8..b * 12 + 12]);
+    }
+    let s = vibromotor::Settings {
+        method: vibromotor::Method::Exact,
+        ..Default::default()
+    };
+    let spec_rust: vibromotor::MapSpec =
+        vibromotor::MapSpec::from_input(&serde_json::from_str(spec).unwrap()).unwrap();
+    let native = vibromotor::map(&vibromotor::Params::default(), 1.0, &spec_rust, &s).unwrap();
+    assert_eq!(&all[3 * 12..4 * 12], &native.eta[..]);
+}
+
+#[wasm_bindgen_test]
+fn a_bad_map_is_refused_naming_what_is_wrong() {
+    let bad = [
+        (
+            r#"{"x": {"axis": "mu", "min": 1, "max": 2, "points": 3}, "y": {"axis": "mu", "min": 1, "max": 2, "points": 3}}"#,
+            "different parameters",
+        ),
+        (
+            r#"{"x": {"axis": "omega", "min": 1, "max": 2, "points": 3}, "y": {"axis": "muu", "min": 1, "max": 2, "points": 3}}"#,
+            "y.axis must be one of",
+        ),
+        (
+            r#"{"x": {"axis": "omega", "min": 2, "max": 1, "points": 3}, "y": {"axis": "mu", "min": 1, "max": 2, "points": 3}}"#,
+            "smaller value",
+        ),
+        (
+            r#"{"x": {"axis": "omega", "min": 1, "max": 2, "points": 3}, "y": {"axis": "f2", "min": -1, "max": 2, "points": 3, "log": true}}"#,
+            "logarithmic y axis",
+        ),
+        (
+            r#"{"x": {"axis": "omega", "min": 1, "max": 2, "points": 3, "lgo": true}, "y": {"axis": "mu", "min": 1, "max": 2, "points": 3}}"#,
+            "\"x.lgo\"",
+        ),
+    ];
+    for (spec, words) in bad {
+        let e = vibromotor::wasm::map_packed(JsValue::NULL, JsValue::NULL, 1.0, js(spec), 0, 1)
+            .unwrap_err();
+        assert!(message(e.clone()).contains(words), "{spec}: {}", message(e));
+    }
+}

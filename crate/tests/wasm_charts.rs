@@ -215,3 +215,115 @@ fn a_title_too_wide_for_its_canvas_gives_way_to_a_shorter_form() {
     // Nothing fits: the shortest form, rather than nothing.
     assert_eq!(fits(10), "u1");
 }
+
+/// The CIELAB lightness L* of an 8-bit sRGB colour, to check the maps' uniformity.
+fn lightness(rgb: [u8; 3]) -> f64 {
+    let lin = rgb.map(|c| {
+        let c = f64::from(c) / 255.0;
+        if c <= 0.040_45 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    });
+    let y = 0.212_672_9 * lin[0] + 0.715_152_2 * lin[1] + 0.072_175 * lin[2];
+    if y > (6.0f64 / 29.0).powi(3) {
+        116.0 * y.cbrt() - 16.0
+    } else {
+        y * (29.0f64 / 3.0).powi(3)
+    }
+}
+
+/// The colour at a device pixel.
+fn at(bytes: &[u8], width: u32, (x, y): (i32, i32)) -> [u8; 3] {
+    let k = ((y as u32 * width + x as u32) * 4) as usize;
+    [bytes[k], bytes[k + 1], bytes[k + 2]]
+}
+
+#[wasm_bindgen_test]
+fn a_map_paints_its_cells_in_order_and_marks_the_best() {
+    let c = canvas(800, 500);
+    let mut sim = Simulator::new();
+    sim.set_omega(1.0).unwrap();
+    let spec = js_sys::JSON::parse(
+        r#"{"x": {"axis": "omega", "min": 0.5, "max": 3, "points": 5},
+            "y": {"axis": "mu", "min": 0.5, "max": 4, "points": 4, "log": true}}"#,
+    )
+    .unwrap();
+    // Values rising along x: the left of the map must look like viridis' dark end, the right
+    // like its light end, and the largest cell (the last) is the best.
+    let values: Vec<f64> = (0..20)
+        .map(|k| (k % 5) as f64 + 0.1 * (k / 5) as f64)
+        .collect();
+    let placed = sim
+        .draw_map(c.clone(), spec.clone(), &values, "eta", true)
+        .unwrap();
+    let get = |k: &str| {
+        js_sys::Reflect::get(&placed, &k.into())
+            .unwrap()
+            .as_f64()
+            .unwrap() as i32
+    };
+    let (left, top, right, bottom) = (get("left"), get("top"), get("right"), get("bottom"));
+    assert!(left > 0 && right < 800 && top > 0 && bottom < 500 && right - left > 300);
+    let bytes = pixels(&c);
+    let middle = (top + bottom) / 2;
+    let dark = at(&bytes, 800, (left + 5, middle));
+    let light = at(&bytes, 800, (right - 5, middle));
+    let l = lightness;
+    assert!(l(dark) < 40.0 && l(light) > 80.0, "{dark:?} {light:?}");
+    let best = js_sys::Reflect::get(&placed, &"best".into()).unwrap();
+    let index = js_sys::Reflect::get(&best, &"index".into())
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    assert_eq!(index, 19.0);
+    // Values of both signs take the diverging map: light in the middle, darker at both ends.
+    let signed: Vec<f64> = (0..20).map(|k| (k % 5) as f64 - 2.0).collect();
+    sim.draw_map(c.clone(), spec.clone(), &signed, "eta", false)
+        .unwrap();
+    let bytes = pixels(&c);
+    let (a, m, b) = (
+        at(&bytes, 800, (left + 5, middle)),
+        at(&bytes, 800, ((left + right) / 2, middle)),
+        at(&bytes, 800, (right - 5, middle)),
+    );
+    assert!(
+        l(m) > l(a) + 30.0 && l(m) > l(b) + 30.0,
+        "{a:?} {m:?} {b:?}"
+    );
+    assert!(
+        a[2] > a[0] && b[0] > b[2],
+        "blue for negative, red for positive: {a:?} {b:?}"
+    );
+    // A mismatched size is refused with a message.
+    let e = sim
+        .draw_map(c, spec, &values[..19], "eta", false)
+        .unwrap_err();
+    assert!(message(e).contains("needs 20 values"));
+}
+
+#[wasm_bindgen_test]
+fn the_colour_maps_are_perceptually_ordered() {
+    use vibromotor::charts::colormap::{diverging, viridis};
+    let mut last = -1.0;
+    for i in 0..=50 {
+        let l = lightness(viridis(i as f64 / 50.0));
+        assert!(l > last, "viridis lightness must rise: {l} after {last}");
+        last = l;
+    }
+    for i in 1..=50 {
+        let t = i as f64 / 50.0;
+        let (neg, pos) = (lightness(diverging(-t)), lightness(diverging(t)));
+        assert!(
+            (neg - pos).abs() < 2.0,
+            "symmetric lightness at ±{t}: {neg} {pos}"
+        );
+        assert!(
+            lightness(diverging(t - 0.02)) > pos - 1e-9,
+            "darker away from zero at {t}"
+        );
+    }
+    let marching = vibromotor::charts::map::contour(&[0.0, 1.0, 0.0, 1.0], 2, 2, 0.5);
+    assert_eq!(marching.len(), 1);
+}

@@ -83,6 +83,35 @@ impl Axis {
         (p, w)
     }
 
+    /// This parameter's value in `params` and `omega` (h reads h1).
+    pub fn get(self, params: &Params, omega: f64) -> f64 {
+        match self {
+            Axis::Omega => omega,
+            Axis::Mu => params.mu,
+            Axis::H1 | Axis::H => params.h1,
+            Axis::H2 => params.h2,
+            Axis::N1 => params.n1,
+            Axis::A => params.a,
+            Axis::F2 => params.f2,
+            Axis::Lambda => params.lambda,
+        }
+    }
+
+    /// The parameter in words, for an axis caption.
+    pub fn caption(self) -> &'static str {
+        match self {
+            Axis::Omega => "ω — excitation frequency",
+            Axis::Mu => "μ — mass of mass 2",
+            Axis::H1 => "h1 — friction of mass 1",
+            Axis::H2 => "h2 — friction of mass 2",
+            Axis::H => "h = h1 = h2 — frictions",
+            Axis::N1 => "n1 — stiffness parameter",
+            Axis::A => "a — excitation amplitude",
+            Axis::F2 => "f2 — force on mass 2",
+            Axis::Lambda => "λ — coupling's penalty coefficient",
+        }
+    }
+
     /// Whether two axes would set the same parameter (h sets h1 and h2).
     fn overlaps(self, other: Axis) -> bool {
         self == other

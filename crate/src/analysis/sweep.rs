@@ -143,7 +143,12 @@ impl Continuation {
         // The periodic part (u1, du1/dt, du2/dt) extrapolated; u2 does not matter.
         let mut out = last;
         for c in [0, 2, 3] {
-            out[c] = self.last.iter().zip(&weights).map(|((_, s), w)| w * s[c]).sum();
+            out[c] = self
+                .last
+                .iter()
+                .zip(&weights)
+                .map(|((_, s), w)| w * s[c])
+                .sum();
         }
         Some(out)
     }

@@ -10,8 +10,10 @@
 
 mod axis;
 mod backend;
+pub mod colormap;
 pub mod curve;
 pub mod history;
+pub mod map;
 pub mod phase;
 mod simplify;
 

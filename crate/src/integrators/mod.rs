@@ -13,7 +13,7 @@ pub(crate) mod root;
 
 use crate::model::error::Error;
 use crate::model::params::Params;
-use crate::model::settings::{Method, Model, Settings, SwitchRule};
+use crate::model::settings::{Method, Model, Settings};
 use clutch::Clutch;
 use exact::Exact;
 use integrator::Task;
@@ -30,14 +30,9 @@ pub(crate) fn run<T: Task>(
     if settings.method == Method::Exact {
         return task.run(&Exact::new(params, omega, settings)?);
     }
-    match (settings.model, settings.switch_rule) {
-        (Model::Penalty, SwitchRule::Located) => {
-            task.run(&Penalty::<true>::new(params, omega, settings)?)
-        }
-        (Model::Penalty, SwitchRule::StepStart) => {
-            task.run(&Penalty::<false>::new(params, omega, settings)?)
-        }
-        (Model::Clutch, _) => task.run(&Clutch::new(params, omega, settings)?),
+    match settings.model {
+        Model::Penalty => task.run(&Penalty::new(params, omega, settings)?),
+        Model::Clutch => task.run(&Clutch::new(params, omega, settings)?),
     }
 }
 

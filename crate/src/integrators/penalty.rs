@@ -17,18 +17,24 @@ use super::integrator::{Integrator, Jump, Point, Record};
 use super::newmark::{Segment, State, StepMatrix, Stepper};
 use crate::model::error::Error;
 use crate::model::params::Params;
-use crate::model::settings::Settings;
+use crate::model::settings::{Settings, SwitchRule};
 
-/// The penalty model on Newmark's fixed grid; `LOCATED` is the switch rule: a step that the
-/// relative velocity crosses is split at the crossing (`true`, the default), or the mode holds
-/// for the whole step as decided at its start (`false`).
-pub(crate) struct Penalty<const LOCATED: bool> {
+/// The penalty model on Newmark's fixed grid, with its switch rule: a step that the relative
+/// velocity crosses is split at the crossing (`located`, the default), or the mode holds for
+/// the whole step as decided at its start.
+///
+/// The rule is a field rather than a type parameter: the step loop is compiled for each rule
+/// either way (`Stepper::advance` takes it as a constant), but the steady-state solver and the
+/// history, which are generic over the integrator, are then compiled once for both (the .wasm
+/// is the smaller for it).
+pub(crate) struct Penalty {
     stepper: Stepper,
     params: Params,
     steps: u64,
+    located: bool,
 }
 
-impl<const LOCATED: bool> Penalty<LOCATED> {
+impl Penalty {
     /// Validates the input and builds the integrator for one ω.
     pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
         let (steps, dt) = settings.time_grid(params, omega)?;
@@ -36,6 +42,7 @@ impl<const LOCATED: bool> Penalty<LOCATED> {
             stepper: Stepper::new(params, omega, dt),
             params: *params,
             steps,
+            located: settings.switch_rule == SwitchRule::Located,
         })
     }
 }
@@ -67,7 +74,7 @@ fn power(m: &StepMatrix, mut k: u64) -> StepMatrix {
     result
 }
 
-impl<const LOCATED: bool> Penalty<LOCATED> {
+impl Penalty {
     /// The period map's Jacobian Φ: the product of the step matrices of the recorded runs.
     pub(super) fn jacobian(&self, runs: &[Segment]) -> StepMatrix {
         let dt = self.stepper.dt;
@@ -87,7 +94,7 @@ impl<const LOCATED: bool> Penalty<LOCATED> {
     }
 }
 
-impl<const LOCATED: bool> Integrator for Penalty<LOCATED> {
+impl Integrator for Penalty {
     type State = State;
     type Record = Vec<Segment>;
 
@@ -138,11 +145,15 @@ impl<const LOCATED: bool> Integrator for Penalty<LOCATED> {
         sums: &mut Integrals,
         record: Option<&mut Vec<Segment>>,
     ) {
-        match record {
-            Some(r) => self
+        match (record, self.located) {
+            (Some(r), true) => self
                 .stepper
-                .advance::<LOCATED>(s, steps, sums, |seg| r.push(seg)),
-            None => self.stepper.advance::<LOCATED>(s, steps, sums, |_| {}),
+                .advance::<true>(s, steps, sums, |seg| r.push(seg)),
+            (Some(r), false) => self
+                .stepper
+                .advance::<false>(s, steps, sums, |seg| r.push(seg)),
+            (None, true) => self.stepper.advance::<true>(s, steps, sums, |_| {}),
+            (None, false) => self.stepper.advance::<false>(s, steps, sums, |_| {}),
         }
     }
 

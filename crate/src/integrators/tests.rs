@@ -65,11 +65,15 @@ fn every_integrator_keeps_the_interface() {
         for omega in [0.3, 1.0, 3.0] {
             let s = Settings::default();
             check_interface(
-                &Penalty::<true>::new(&p, omega, &s).unwrap(),
+                &Penalty::new(&p, omega, &s).unwrap(),
                 &format!("penalty, {name}, ω = {omega}"),
             );
+            let step_start = Settings {
+                switch_rule: SwitchRule::StepStart,
+                ..s
+            };
             check_interface(
-                &Penalty::<false>::new(&p, omega, &s).unwrap(),
+                &Penalty::new(&p, omega, &step_start).unwrap(),
                 &format!("penalty (step start), {name}, ω = {omega}"),
             );
             check_interface(
@@ -101,9 +105,16 @@ fn run_picks_the_integrator_the_settings_name() {
         };
         super::run(&p, 1.0, &s, Which).unwrap()
     };
-    assert!(pick(Model::Penalty, SwitchRule::Located).ends_with("Penalty<true>"));
-    assert!(pick(Model::Penalty, SwitchRule::StepStart).ends_with("Penalty<false>"));
+    assert!(pick(Model::Penalty, SwitchRule::Located).ends_with("Penalty"));
+    assert!(pick(Model::Penalty, SwitchRule::StepStart).ends_with("Penalty"));
     assert!(pick(Model::Clutch, SwitchRule::Located).ends_with("Clutch"));
+    let exact = Settings {
+        method: crate::model::settings::Method::Exact,
+        ..Settings::default()
+    };
+    assert!(super::run(&p, 1.0, &exact, Which)
+        .unwrap()
+        .ends_with("Exact"));
     let bad = Params { mu: -1.0, ..p };
     assert!(super::run(&bad, 1.0, &Settings::default(), Which).is_err());
 }
@@ -112,7 +123,7 @@ fn run_picks_the_integrator_the_settings_name() {
 /// central differences of the period map itself: the largest error of an entry relative to
 /// its row's scale.
 fn jacobian_error(p: &Params, omega: f64) -> f64 {
-    let penalty = Penalty::<true>::new(p, omega, &Settings::default()).unwrap();
+    let penalty = Penalty::new(p, omega, &Settings::default()).unwrap();
     // Near the steady orbit, where Newton works.
     let mut s = penalty.initial();
     for _ in 0..30 {

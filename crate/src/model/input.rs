@@ -245,8 +245,10 @@ impl<'a> Fields<'a> {
 /// (a third of the longer name, at least one, and less than the known name itself, so that no
 /// one-letter name is suggested for an unrelated one-letter field).
 fn closest(name: &str, known: &[&'static str]) -> Option<&'static str> {
-    let lower = name.to_lowercase();
-    if let Some(k) = known.iter().find(|k| k.to_lowercase() == lower) {
+    // ASCII case folding: the names are ASCII, and Unicode's tables would add 16 KB to the
+    // .wasm for nothing.
+    let lower = name.to_ascii_lowercase();
+    if let Some(k) = known.iter().find(|k| k.eq_ignore_ascii_case(&lower)) {
         return Some(k);
     }
     known

@@ -40,8 +40,10 @@
 
 mod convert;
 mod draw;
+mod map;
 mod sweep;
 
+pub use map::map_packed;
 pub use sweep::sweep_packed;
 
 use wasm_bindgen::prelude::*;
