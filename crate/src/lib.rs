@@ -35,3 +35,4 @@ pub use model::settings::{
     check_omega, Method, Model, Settings, SwitchRule, AUTO_STEPS_PER_PERIOD, CHATTER_SAFETY,
     MAX_TOLERANCE,
 };
+pub use model::units::{freq_of, omega_of, Drive, Performance};

@@ -205,3 +205,36 @@ fn a_bad_map_is_refused_naming_what_is_wrong() {
         assert!(message(e.clone()).contains(words), "{spec}: {}", message(e));
     }
 }
+
+#[wasm_bindgen_test]
+fn drives_convert_through_the_engine_with_units_in_the_messages() {
+    use vibromotor::wasm::{drive_of, drive_params, performance};
+    let p = drive_params(js(r#"{"m1": 0.05, "m2": 0.2, "k": 4935, "F2": -0.05}"#)).unwrap();
+    let get = |v: &JsValue, k: &str| {
+        js_sys::Reflect::get(v, &k.into())
+            .unwrap()
+            .as_f64()
+            .unwrap()
+    };
+    assert!((get(&p, "mu") - 4.0).abs() < 1e-15);
+    assert!((get(&p, "n1") - (4935.0f64 / 0.05).sqrt()).abs() < 1e-12);
+    assert!((get(&p, "f2") + 1.0).abs() < 1e-15);
+    let back = drive_of(p, 0.05).unwrap();
+    assert!((get(&back, "k") - 4935.0).abs() < 1e-9);
+    let e = drive_params(js(r#"{"m1": 0}"#)).unwrap_err();
+    assert_eq!(message(e), "m1 must be > 0 kg, got 0");
+    let e = drive_params(js(r#"{"c2": -1}"#)).unwrap_err();
+    assert_eq!(message(e), "c2 must be ≥ 0 N·s/m, got -1");
+    let e = drive_params(js(r#"{"mass": 1}"#)).unwrap_err();
+    assert!(message(e).contains("\"mass\""));
+    let perf = performance(
+        2.0 * std::f64::consts::PI * 50.0,
+        0.1,
+        2e-3,
+        4e-3,
+        0.5,
+        0.05,
+    )
+    .unwrap();
+    assert!((get(&perf, "input_power_w") - 1e-2).abs() < 1e-15);
+}

@@ -197,16 +197,19 @@ impl MapAxis {
         Ok(())
     }
 
-    /// The axis' values.
+    /// The axis' values, the first and last exactly `min` and `max`.
     pub fn values(&self) -> Vec<f64> {
         let n = self.points;
         (0..n)
             .map(|i| {
-                let f = if n == 1 {
-                    0.0
-                } else {
-                    i as f64 / (n - 1) as f64
-                };
+                // The ends exactly as given, whatever the rounding of the spacing.
+                if i == 0 {
+                    return self.min;
+                }
+                if i == n - 1 {
+                    return self.max;
+                }
+                let f = i as f64 / (n - 1) as f64;
                 if self.log {
                     crate::math::exp(
                         crate::math::ln(self.min) + f * crate::math::ln(self.max / self.min),

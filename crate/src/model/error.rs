@@ -26,6 +26,30 @@ pub enum Error {
         /// Whether the bound itself is excluded.
         strict: bool,
     },
+    /// A physical quantity (see `units`) is not a finite number.
+    #[error("{name} must be a finite number ({unit}), got {value}")]
+    NotFiniteQuantity {
+        /// The quantity's name.
+        name: &'static str,
+        /// Its unit.
+        unit: &'static str,
+        /// The value received.
+        value: f64,
+    },
+    /// A physical quantity lies outside its physical range.
+    #[error("{name} must be {} {min} {unit}, got {value}", if *strict { ">" } else { "≥" })]
+    QuantityOutOfRange {
+        /// The quantity's name.
+        name: &'static str,
+        /// Its unit.
+        unit: &'static str,
+        /// The value received.
+        value: f64,
+        /// The bound.
+        min: f64,
+        /// Whether the bound itself is excluded.
+        strict: bool,
+    },
     /// A value lies above the largest the engine accepts.
     #[error("{name} must be at most {max}, got {value}")]
     TooLarge {

@@ -5,10 +5,13 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use super::convert::{js_message, run_name};
+use super::map::read_spec;
 use super::Simulator;
 use crate::charts::curve::{self, Curve, Kind};
 use crate::charts::history::{self as time_chart, Series, TimeChart};
+use crate::charts::map::{self, MapChart};
 use crate::charts::phase::{self, Orbit};
+use crate::charts::value;
 use crate::{Characteristics, History, Settings};
 
 /// One time-history panel: canvas, caption, axis label, values, overlaid values.
@@ -175,5 +178,80 @@ impl Simulator {
                 marker,
             },
         )
+    }
+
+    /// Draws a map of one characteristic (`quantity`: "eta", "mean_v2", "a_n" or "a_v") over
+    /// the grid `spec`, its `values` row-major (NaN where a cell is not computed yet), with
+    /// contour lines if asked, the current state ringed and the cell with the largest value
+    /// marked. Returns `{ left, top, right, bottom }` of the cells in device pixels, and
+    /// `best: { index, x, y, value }` (undefined when no cell has a value).
+    pub fn draw_map(
+        &self,
+        canvas: HtmlCanvasElement,
+        spec: JsValue,
+        values: &[f64],
+        quantity: &str,
+        contours: bool,
+    ) -> Result<JsValue, JsValue> {
+        let spec = read_spec(spec)?;
+        let kind = Kind::parse(quantity)?;
+        let (x, y) = (spec.x.values(), spec.y.values());
+        let best = values
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(k, &v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
+        let words = best.map(|(k, bx, by, v)| {
+            let text = format!(
+                "largest {} = {} at {} = {}, {} = {}",
+                kind.symbol(),
+                value(v),
+                spec.x.axis.name(),
+                value(bx),
+                spec.y.axis.name(),
+                value(by)
+            );
+            (k, text)
+        });
+        let title = format!(
+            "{} over {} and {}",
+            kind.symbol(),
+            spec.x.axis.name(),
+            spec.y.axis.name()
+        );
+        let chart = MapChart {
+            title: &title,
+            x: &x,
+            x_log: spec.x.log,
+            y: &y,
+            y_log: spec.y.log,
+            x_desc: spec.x.axis.caption(),
+            y_desc: spec.y.axis.caption(),
+            values,
+            symbol: kind.symbol(),
+            contours,
+            current: Some((
+                spec.x.axis.get(&self.params, self.omega),
+                spec.y.axis.get(&self.params, self.omega),
+            )),
+            best: words,
+        };
+        let placed = map::draw(canvas, &chart)?;
+        let out = js_sys::Object::new();
+        let set = |o: &js_sys::Object, k: &str, v: JsValue| js_sys::Reflect::set(o, &k.into(), &v);
+        set(&out, "left", placed.left.into())?;
+        set(&out, "top", placed.top.into())?;
+        set(&out, "right", placed.right.into())?;
+        set(&out, "bottom", placed.bottom.into())?;
+        if let Some((k, bx, by, v)) = best {
+            let b = js_sys::Object::new();
+            set(&b, "index", (k as f64).into())?;
+            set(&b, "x", bx.into())?;
+            set(&b, "y", by.into())?;
+            set(&b, "value", v.into())?;
+            set(&out, "best", b.into())?;
+        }
+        Ok(out.into())
     }
 }

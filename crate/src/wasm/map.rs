@@ -1,20 +1,16 @@
-//! The design maps' bindings: rows of a map for the workers (`map_packed`), and the map chart
-//! on the simulator, which knows the current state to mark.
+//! The design maps' rows for the workers (`map_packed`); the map chart is the simulator's
+//! (`draw.rs`), which knows the current state to mark.
 
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
 
 use super::convert::{js_error, js_message, read_params, read_settings};
-use super::Simulator;
-use crate::charts::curve::Kind;
-use crate::charts::map::{self, MapChart};
-use crate::charts::value;
 use crate::{map_row, Input, MapSpec};
 
 /// The fields of each map cell, in the order of [`map_packed`]'s blocks.
 pub const MAP_BLOCKS: usize = 7;
 
-fn read_spec(spec: JsValue) -> Result<MapSpec, JsValue> {
+/// A map's grid from a JavaScript object, read strictly.
+pub(super) fn read_spec(spec: JsValue) -> Result<MapSpec, JsValue> {
     let input: Input = serde_wasm_bindgen::from_value(spec)
         .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))?;
     MapSpec::from_input(&input).map_err(js_error)
@@ -61,82 +57,4 @@ pub fn map_packed(
     // Work counts stay far below 2⁵³, so the conversion is exact.
     out.push(steps as f64);
     Ok(out)
-}
-
-#[wasm_bindgen]
-impl Simulator {
-    /// Draws a map of one characteristic (`quantity`: "eta", "mean_v2", "a_n" or "a_v") over
-    /// the grid `spec`, its `values` row-major (NaN where a cell is not computed yet), with
-    /// contour lines if asked, the current state ringed and the cell with the largest value
-    /// marked. Returns `{ left, top, right, bottom }` of the cells in device pixels, and
-    /// `best: { index, x, y, value }` (undefined when no cell has a value).
-    pub fn draw_map(
-        &self,
-        canvas: HtmlCanvasElement,
-        spec: JsValue,
-        values: &[f64],
-        quantity: &str,
-        contours: bool,
-    ) -> Result<JsValue, JsValue> {
-        let spec = read_spec(spec)?;
-        let kind = Kind::parse(quantity)?;
-        let (x, y) = (spec.x.values(), spec.y.values());
-        let best = values
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.is_finite())
-            .max_by(|a, b| a.1.total_cmp(b.1))
-            .map(|(k, &v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
-        let words = best.map(|(k, bx, by, v)| {
-            let text = format!(
-                "largest {} = {} at {} = {}, {} = {}",
-                kind.symbol(),
-                value(v),
-                spec.x.axis.name(),
-                value(bx),
-                spec.y.axis.name(),
-                value(by)
-            );
-            (k, text)
-        });
-        let title = format!(
-            "{} over {} and {}",
-            kind.symbol(),
-            spec.x.axis.name(),
-            spec.y.axis.name()
-        );
-        let chart = MapChart {
-            title: &title,
-            x: &x,
-            x_log: spec.x.log,
-            y: &y,
-            y_log: spec.y.log,
-            x_desc: spec.x.axis.caption(),
-            y_desc: spec.y.axis.caption(),
-            values,
-            symbol: kind.symbol(),
-            contours,
-            current: Some((
-                spec.x.axis.get(&self.params, self.omega),
-                spec.y.axis.get(&self.params, self.omega),
-            )),
-            best: words,
-        };
-        let placed = map::draw(canvas, &chart)?;
-        let out = js_sys::Object::new();
-        let set = |o: &js_sys::Object, k: &str, v: JsValue| js_sys::Reflect::set(o, &k.into(), &v);
-        set(&out, "left", placed.left.into())?;
-        set(&out, "top", placed.top.into())?;
-        set(&out, "right", placed.right.into())?;
-        set(&out, "bottom", placed.bottom.into())?;
-        if let Some((k, bx, by, v)) = best {
-            let b = js_sys::Object::new();
-            set(&b, "index", (k as f64).into())?;
-            set(&b, "x", bx.into())?;
-            set(&b, "y", by.into())?;
-            set(&b, "value", v.into())?;
-            set(&out, "best", b.into())?;
-        }
-        Ok(out.into())
-    }
 }

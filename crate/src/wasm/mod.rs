@@ -42,9 +42,11 @@ mod convert;
 mod draw;
 mod map;
 mod sweep;
+mod units;
 
 pub use map::map_packed;
 pub use sweep::sweep_packed;
+pub use units::{drive_of, drive_params, performance};
 
 use wasm_bindgen::prelude::*;
 

@@ -1,12 +1,10 @@
-//! Argument parsing and output of the `vibromotor` command.
+//! Argument parsing and the commands of `vibromotor`.
 
-use std::fmt::Write as _;
+use clap::{Parser, Subcommand};
+use vibromotor::{characteristics, history, map_row, Characteristics, Grid, Map, MapSpec};
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
-use vibromotor::{
-    characteristics, history, map_row, Axis, Characteristics, Grid, Initial, Map, MapAxis, MapSpec,
-    Method, Model, Params, Settings,
-};
+use super::output::{self, Format};
+use super::system::{AxisArg, Refusal, System, Units};
 
 /// Exit code for invalid arguments, as for clap's own usage errors.
 const USAGE: i32 = 2;
@@ -24,16 +22,15 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Characteristics (mean du2/dt, A_n, A_v, η) over the steady period at each ω.
+    /// Characteristics (mean du2/dt, A_n, A_v, η) over the steady period at each ω (or each
+    /// f in Hz with --units si: speed, powers, η).
     Characteristics {
-        /// Comma-separated excitation frequencies.
-        #[arg(
-            long,
-            value_delimiter = ',',
-            required = true,
-            allow_negative_numbers = true
-        )]
+        /// Comma-separated excitation frequencies ω (rad/s).
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
         omega: Vec<f64>,
+        /// SI: comma-separated excitation frequencies f (Hz).
+        #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+        freq: Vec<f64>,
         #[command(flatten)]
         system: System,
         #[arg(long, value_enum, default_value = "json")]
@@ -41,10 +38,13 @@ enum Command {
     },
     /// A time history from the initial conditions: t,u1,u2,v1,v2,v1_minus_v2,engaged.
     History {
-        /// Excitation frequency.
+        /// Excitation frequency ω.
         #[arg(long, allow_negative_numbers = true)]
-        omega: f64,
-        /// End of the simulated time.
+        omega: Option<f64>,
+        /// SI: excitation frequency f (Hz).
+        #[arg(long, allow_negative_numbers = true)]
+        freq: Option<f64>,
+        /// End of the simulated time (s in SI).
         #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
         t_end: f64,
         /// Most rows printed (the run is sampled evenly).
@@ -58,7 +58,7 @@ enum Command {
     /// Characteristics over a grid of two parameters (rows of y, each a line of x), on every
     /// core: CSV columns x, y, then the characteristics.
     Map {
-        /// The parameter along a row.
+        /// The parameter along a row (SI: freq, m2, c1, c2, c, k, F0, F2, clambda).
         #[arg(long, value_enum)]
         x: AxisArg,
         #[arg(long, allow_negative_numbers = true)]
@@ -82,20 +82,29 @@ enum Command {
         /// Logarithmic spacing along y.
         #[arg(long)]
         y_log: bool,
-        /// The excitation frequency where neither axis is ω.
-        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-        omega: f64,
+        /// The excitation frequency ω where neither axis is the frequency (default 1).
+        #[arg(long, allow_negative_numbers = true)]
+        omega: Option<f64>,
+        /// SI: the excitation frequency f (Hz) where neither axis is the frequency.
+        #[arg(long, allow_negative_numbers = true)]
+        freq: Option<f64>,
         #[command(flatten)]
         system: System,
         #[arg(long, value_enum, default_value = "csv")]
         format: Format,
     },
-    /// Characteristics over a grid of ω.
+    /// Characteristics over a grid of ω (or of f in Hz with --units si).
     Sweep {
         #[arg(long, allow_negative_numbers = true)]
-        omega_min: f64,
+        omega_min: Option<f64>,
         #[arg(long, allow_negative_numbers = true)]
-        omega_max: f64,
+        omega_max: Option<f64>,
+        /// SI: the lowest frequency (Hz).
+        #[arg(long, allow_negative_numbers = true)]
+        freq_min: Option<f64>,
+        /// SI: the highest frequency (Hz).
+        #[arg(long, allow_negative_numbers = true)]
+        freq_max: Option<f64>,
         #[arg(long, default_value_t = 120)]
         points: usize,
         /// Logarithmic spacing.
@@ -108,212 +117,76 @@ enum Command {
     },
 }
 
-/// Parameters (13), initial conditions (14) and numerical settings, all with the paper's defaults.
-#[derive(Args)]
-struct System {
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
-    mu: f64,
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    h1: f64,
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    h2: f64,
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    n1: f64,
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
-    a: f64,
-    #[arg(long, default_value_t = 0.001, allow_negative_numbers = true)]
-    f2: f64,
-    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
-    lambda: f64,
-    /// u1(0).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    u1: f64,
-    /// u2(0).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    u2: f64,
-    /// du1/dt(0).
-    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
-    v1: f64,
-    /// du2/dt(0).
-    #[arg(long, default_value_t = 0.15, allow_negative_numbers = true)]
-    v2: f64,
-    /// Time step (default: automatic).
-    #[arg(long, allow_negative_numbers = true)]
-    dt: Option<f64>,
-    /// Integrate this many periods instead of detecting the steady state.
-    #[arg(long)]
-    periods: Option<u32>,
-    /// Coupling model.
-    #[arg(long, value_enum, default_value = "penalty")]
-    model: ModelArg,
-    /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision).
-    #[arg(long, value_enum, default_value = "newmark")]
-    method: MethodArg,
+/// Why a command could not run: the engine's refusal or the command line's own.
+enum Failure {
+    Engine(vibromotor::Error),
+    Usage(Refusal),
 }
 
-/// A map's axis: the parameter names of the engine's `Axis`.
-#[derive(Clone, Copy, ValueEnum)]
-enum AxisArg {
-    Omega,
-    Mu,
-    H1,
-    H2,
-    H,
-    N1,
-    A,
-    F2,
-    Lambda,
+impl From<vibromotor::Error> for Failure {
+    fn from(e: vibromotor::Error) -> Self {
+        Failure::Engine(e)
+    }
 }
 
-impl AxisArg {
-    fn axis(self) -> Axis {
+impl From<Refusal> for Failure {
+    fn from(e: Refusal) -> Self {
+        Failure::Usage(e)
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
         match self {
-            AxisArg::Omega => Axis::Omega,
-            AxisArg::Mu => Axis::Mu,
-            AxisArg::H1 => Axis::H1,
-            AxisArg::H2 => Axis::H2,
-            AxisArg::H => Axis::H,
-            AxisArg::N1 => Axis::N1,
-            AxisArg::A => Axis::A,
-            AxisArg::F2 => Axis::F2,
-            AxisArg::Lambda => Axis::Lambda,
+            Failure::Engine(e) => write!(f, "{e}"),
+            Failure::Usage(e) => f.write_str(e),
         }
     }
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum MethodArg {
-    Newmark,
-    Exact,
+/// The characteristics at each ω, one record each.
+fn records(system: &System, omegas: &[f64]) -> Result<Vec<Characteristics>, Failure> {
+    let (params, settings) = (system.params()?, system.settings());
+    Ok(omegas
+        .iter()
+        .map(|&w| characteristics(&params, w, &settings))
+        .collect::<Result<_, _>>()?)
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum ModelArg {
-    Penalty,
-    Clutch,
+/// One ω, from `--omega` or (SI) `--freq`.
+fn one_omega(system: &System, omega: Option<f64>, freq: Option<f64>) -> Result<f64, Failure> {
+    let list = system.omegas(
+        &omega.into_iter().collect::<Vec<_>>(),
+        &freq.into_iter().collect::<Vec<_>>(),
+    )?;
+    Ok(list[0])
 }
 
-#[derive(Clone, Copy, ValueEnum, PartialEq)]
-enum Format {
-    Json,
-    Csv,
-}
-
-impl System {
-    fn params(&self) -> Params {
-        Params {
-            mu: self.mu,
-            h1: self.h1,
-            h2: self.h2,
-            n1: self.n1,
-            a: self.a,
-            f2: self.f2,
-            lambda: self.lambda,
-            initial: Initial {
-                u1: self.u1,
-                u2: self.u2,
-                v1: self.v1,
-                v2: self.v2,
-            },
-        }
-    }
-
-    /// The characteristics at each ω, one record each.
-    fn records(&self, omegas: &[f64]) -> Result<Vec<Characteristics>, vibromotor::Error> {
-        let (params, settings) = (self.params(), self.settings());
-        omegas
-            .iter()
-            .map(|&w| characteristics(&params, w, &settings))
-            .collect()
-    }
-
-    fn settings(&self) -> Settings {
-        let model = match self.model {
-            ModelArg::Penalty => Model::Penalty,
-            ModelArg::Clutch => Model::Clutch,
-        };
-        let method = match self.method {
-            MethodArg::Newmark => Method::Newmark,
-            MethodArg::Exact => Method::Exact,
-        };
-        Settings {
-            model,
-            method,
-            dt: self.dt,
-            periods: self.periods,
-            ..Settings::default()
-        }
-    }
-}
-
-const FIELDS: [&str; 10] = [
-    "omega",
-    "mean_v2",
-    "a_n",
-    "a_v",
-    "eta",
-    "periods",
-    "steps",
-    "converged",
-    "energy_residual",
-    "dt_exceeds_chatter_bound",
-];
-
-/// One record per ω: the JSON carries every field of [`Characteristics`] (NaN as null).
-/// Records whose dt exceeded the chatter bound, or that did not reach steady state, are also
-/// named on stderr, since a number that looks fine on its own may not be.
-fn print_records(records: &[Characteristics], format: Format) -> String {
-    for c in records {
-        if c.dt_exceeds_chatter_bound {
-            eprintln!(
-                "vibromotor: warning: at omega = {}, dt = {} exceeds the chatter bound 2/(lambda(1+1/mu)+h1+h2/mu) = {}; \
-                 the coupling may chatter (omit --dt for an automatic step)",
-                c.omega, c.dt, c.chatter_bound
-            );
-        }
-        if !c.converged {
-            eprintln!(
-                "vibromotor: warning: at omega = {}, no steady state after {} periods (change {:e})",
-                c.omega, c.periods, c.change
-            );
-        }
-    }
-    if format == Format::Json {
-        return serde_json::to_string_pretty(records).unwrap_or_default();
-    }
-    let mut out = FIELDS.join(",");
-    for c in records {
-        let _ = write!(
-            out,
-            "\n{:?},{:?},{:?},{:?},{:?},{},{},{},{:?},{}",
-            c.omega,
-            c.mean_v2,
-            c.a_n,
-            c.a_v,
-            c.eta,
-            c.periods,
-            c.steps,
-            c.converged,
-            c.energy_residual,
-            c.dt_exceeds_chatter_bound
-        );
-    }
-    out
-}
-
-/// A map computed with its rows spread over every core.
+/// A map of the axes `x` and `y` (in `--units`), its rows spread over every core.
+#[allow(clippy::too_many_arguments)]
 fn run_map(
-    spec: &MapSpec,
-    omega: f64,
+    (x, x_min, x_max, x_points, x_log): (AxisArg, f64, f64, usize, bool),
+    (y, y_min, y_max, y_points, y_log): (AxisArg, f64, f64, usize, bool),
+    omega: Option<f64>,
+    freq: Option<f64>,
     system: &System,
     format: Format,
-) -> Result<String, vibromotor::Error> {
+) -> Result<String, Failure> {
     use rayon::prelude::*;
-    let (params, settings) = (system.params(), system.settings());
+    let (units, m1) = (system.units, system.m1());
+    let spec = MapSpec {
+        x: x.to_engine(units, m1, x_min, x_max, x_points, x_log)?,
+        y: y.to_engine(units, m1, y_min, y_max, y_points, y_log)?,
+    };
+    let omega = match (omega, freq) {
+        (None, None) => 1.0,
+        (w, f) => one_omega(system, w, f)?,
+    };
+    let (params, settings) = (system.params()?, system.settings());
     spec.validate(&params, omega)?;
     let rows: Vec<vibromotor::Sweep> = (0..spec.y.points)
         .into_par_iter()
-        .map(|j| map_row(&params, omega, spec, &settings, j))
+        .map(|j| map_row(&params, omega, &spec, &settings, j))
         .collect::<Result<_, _>>()?;
     let mut map = Map {
         x: spec.x.values(),
@@ -323,43 +196,37 @@ fn run_map(
     for row in &rows {
         map.push_row(row);
     }
-    let unsteady = map.converged.iter().filter(|&&c| !c).count();
-    if unsteady > 0 {
-        eprintln!(
-            "vibromotor: warning: {unsteady} of {} cells reached no steady state",
-            map.converged.len()
-        );
-    }
-    if format == Format::Json {
-        let doc = serde_json::json!({ "spec": spec, "omega": omega, "map": map });
-        return Ok(serde_json::to_string(&doc).unwrap_or_default());
-    }
-    let mut out = format!(
-        "{},{},mean_v2,a_n,a_v,eta,energy_residual,periods,converged",
-        spec.x.axis.name(),
-        spec.y.axis.name()
-    );
-    let nx = map.x.len();
-    for (j, y) in map.y.iter().enumerate() {
-        for (i, x) in map.x.iter().enumerate() {
-            let k = j * nx + i;
-            let _ = write!(
-                out,
-                "\n{x:?},{y:?},{:?},{:?},{:?},{:?},{:?},{},{}",
-                map.mean_v2[k],
-                map.a_n[k],
-                map.a_v[k],
-                map.eta[k],
-                map.energy_residual[k],
-                map.periods[k],
-                map.converged[k]
-            );
+    // The coordinates as given (SI where asked: the same spacing over the given range, so
+    // no round trip through the conversion blurs them), and each cell's ω for its powers.
+    let given = |min: f64, max: f64, points: usize, log: bool, axis| {
+        vibromotor::MapAxis {
+            axis,
+            min,
+            max,
+            points,
+            log,
         }
-    }
-    Ok(out)
+        .values()
+    };
+    let xs = given(x_min, x_max, x_points, x_log, spec.x.axis);
+    let ys = given(y_min, y_max, y_points, y_log, spec.y.axis);
+    let nx = map.x.len();
+    let cell_omega = |k: usize| {
+        let (_, w) = spec.x.axis.apply(&params, omega, map.x[k % nx]);
+        spec.y.axis.apply(&params, w, map.y[k / nx]).1
+    };
+    Ok(output::map(
+        &map,
+        (x.name(), y.name()),
+        (&xs, &ys),
+        units,
+        m1,
+        &cell_omega,
+        format,
+    ))
 }
 
-fn run(cli: Cli) -> Result<String, vibromotor::Error> {
+fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
         Command::Map {
             x,
@@ -373,80 +240,85 @@ fn run(cli: Cli) -> Result<String, vibromotor::Error> {
             y_points,
             y_log,
             omega,
+            freq,
             system,
             format,
         } => {
-            let spec = MapSpec {
-                x: MapAxis {
-                    axis: x.axis(),
-                    min: x_min,
-                    max: x_max,
-                    points: x_points,
-                    log: x_log,
-                },
-                y: MapAxis {
-                    axis: y.axis(),
-                    min: y_min,
-                    max: y_max,
-                    points: y_points,
-                    log: y_log,
-                },
-            };
-            run_map(&spec, omega, &system, format)
+            system.check_units()?;
+            run_map(
+                (x, x_min, x_max, x_points, x_log),
+                (y, y_min, y_max, y_points, y_log),
+                omega,
+                freq,
+                &system,
+                format,
+            )
         }
         Command::Characteristics {
             omega,
+            freq,
             system,
             format,
-        } => Ok(print_records(&system.records(&omega)?, format)),
+        } => {
+            system.check_units()?;
+            let omegas = system.omegas(&omega, &freq)?;
+            let list = records(&system, &omegas)?;
+            Ok(output::records(&list, system.units, system.m1(), format))
+        }
         Command::Sweep {
             omega_min,
             omega_max,
+            freq_min,
+            freq_max,
             points,
             log,
             system,
             format,
         } => {
+            system.check_units()?;
+            let scale = match system.units {
+                Units::Paper if freq_min.is_some() || freq_max.is_some() => {
+                    return Err(Failure::Usage("--freq-min and --freq-max are SI flags: add --units si, or give --omega-min and --omega-max".into()));
+                }
+                Units::Si if omega_min.is_some() || omega_max.is_some() => {
+                    return Err(Failure::Usage("--omega-min and --omega-max are paper-units flags: with --units si give --freq-min and --freq-max in Hz".into()));
+                }
+                Units::Paper => 1.0,
+                Units::Si => 2.0 * std::f64::consts::PI,
+            };
+            let (lo, hi) = match system.units {
+                Units::Paper => (omega_min, omega_max),
+                Units::Si => (freq_min, freq_max),
+            };
+            let (Some(lo), Some(hi)) = (lo, hi) else {
+                let which = if system.units == Units::Si {
+                    "--freq-min and --freq-max (Hz)"
+                } else {
+                    "--omega-min and --omega-max"
+                };
+                return Err(Failure::Usage(format!("give the range: {which}")));
+            };
             let grid = Grid {
-                omega_min,
-                omega_max,
+                omega_min: lo * scale,
+                omega_max: hi * scale,
                 points,
                 log,
             };
-            Ok(print_records(&system.records(&grid.omegas()?)?, format))
+            let list = records(&system, &grid.omegas()?)?;
+            Ok(output::records(&list, system.units, system.m1(), format))
         }
         Command::History {
             omega,
+            freq,
             t_end,
             max_samples,
             system,
             format,
         } => {
-            let h = history(
-                &system.params(),
-                omega,
-                &system.settings(),
-                t_end,
-                max_samples,
-            )?;
-            if format == Format::Json {
-                return Ok(serde_json::to_string(&h).unwrap_or_default());
-            }
-            let mut out = String::from("t,u1,u2,v1,v2,v1_minus_v2,engaged");
-            for i in 0..h.len() {
-                let _ = write!(
-                    out,
-                    "\n{:?},{:?},{:?},{:?},{:?},{:?},{}",
-                    h.t[i],
-                    h.u1[i],
-                    h.u2[i],
-                    h.v1[i],
-                    h.v2[i],
-                    h.v1[i] - h.v2[i],
-                    u8::from(h.engaged[i])
-                );
-            }
-            Ok(out)
+            system.check_units()?;
+            let w = one_omega(&system, omega, freq)?;
+            let h = history(&system.params()?, w, &system.settings(), t_end, max_samples)?;
+            Ok(output::history(&h, format))
         }
     }
 }

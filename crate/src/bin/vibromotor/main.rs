@@ -11,6 +11,10 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod output;
+#[cfg(not(target_arch = "wasm32"))]
+mod system;
 
 fn main() {
     #[cfg(not(target_arch = "wasm32"))]
