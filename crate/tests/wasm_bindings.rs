@@ -207,6 +207,42 @@ fn a_bad_map_is_refused_naming_what_is_wrong() {
 }
 
 #[wasm_bindgen_test]
+fn the_page_checks_a_map_and_reads_its_cells_coordinates_from_the_engine() {
+    use vibromotor::wasm::map_axes;
+    let spec = r#"{"x": {"axis": "omega", "min": 0.1, "max": 3, "points": 5},
+                   "y": {"axis": "mu", "min": 0.2, "max": 10, "points": 4, "log": true}}"#;
+    let axes = map_axes(JsValue::NULL, 1.0, js(spec)).unwrap();
+    let rust: vibromotor::MapSpec =
+        vibromotor::MapSpec::from_input(&serde_json::from_str(spec).unwrap()).unwrap();
+    // Exactly the engine's values, x's then y's: a click sets what the cell was computed at.
+    let mut want = rust.x.values();
+    want.extend(rust.y.values());
+    assert_eq!(axes, want);
+    assert_eq!((axes[0], axes[4], axes[5], axes[8]), (0.1, 3.0, 0.2, 10.0));
+    // The corners are checked against the parameters: a μ axis through 0 is refused as μ is,
+    // and so is a grid that map_packed refuses.
+    let through_zero = r#"{"x": {"axis": "omega", "min": 0.1, "max": 3, "points": 5},
+                           "y": {"axis": "mu", "min": -1, "max": 10, "points": 4}}"#;
+    let e = map_axes(JsValue::NULL, 1.0, js(through_zero)).unwrap_err();
+    assert!(
+        message(e.clone()).contains("mu must be > 0"),
+        "{}",
+        message(e)
+    );
+    let same = r#"{"x": {"axis": "h", "min": 0.1, "max": 1, "points": 5},
+                   "y": {"axis": "h1", "min": 0.1, "max": 1, "points": 4}}"#;
+    let e = map_axes(JsValue::NULL, 1.0, js(same)).unwrap_err();
+    assert!(
+        message(e.clone()).contains("different parameters"),
+        "{}",
+        message(e)
+    );
+    // The parameters are read strictly, as everywhere.
+    let e = map_axes(js(r#"{"lamda": 1}"#), 1.0, js(spec)).unwrap_err();
+    assert!(message(e.clone()).contains("lamda"), "{}", message(e));
+}
+
+#[wasm_bindgen_test]
 fn drives_convert_through_the_engine_with_units_in_the_messages() {
     use vibromotor::wasm::{drive_of, drive_params, performance};
     let p = drive_params(js(r#"{"m1": 0.05, "m2": 0.2, "k": 4935, "F2": -0.05}"#)).unwrap();

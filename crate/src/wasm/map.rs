@@ -1,5 +1,6 @@
-//! The design maps' rows for the workers (`map_packed`); the map chart is the simulator's
-//! (`draw.rs`), which knows the current state to mark.
+//! The design maps' rows for the workers (`map_packed`), and the grid's check and values for
+//! the page (`map_axes`); the map chart is the simulator's (`draw.rs`), which knows the current
+//! state to mark.
 
 use wasm_bindgen::prelude::*;
 
@@ -56,5 +57,21 @@ pub fn map_packed(
     let mut out: Vec<f64> = blocks.concat();
     // Work counts stay far below 2⁵³, so the conversion is exact.
     out.push(steps as f64);
+    Ok(out)
+}
+
+/// The values along the axes of the map `spec` at the parameters and ω given — x's `points`
+/// values, then y's — after the checks [`map_packed`] makes. The page asks it before it sends
+/// the workers any rows, so that a bad grid is refused at its field with the engine's message
+/// and nothing is computed; and it reads the cells' coordinates from it, so that a click sets
+/// exactly the values the engine computed the cell at (the log spacing's `exp` and `ln` are
+/// the engine's own, `math.rs`, not the browser's).
+#[wasm_bindgen]
+pub fn map_axes(params: JsValue, omega: f64, spec: JsValue) -> Result<Vec<f64>, JsValue> {
+    let params = read_params(params, true)?;
+    let spec = read_spec(spec)?;
+    spec.validate(&params, omega).map_err(js_error)?;
+    let mut out = spec.x.values();
+    out.extend(spec.y.values());
     Ok(out)
 }
