@@ -3,6 +3,7 @@
  * the worker pool: a coarse grid first so something shows at once, then the refined grid.
  */
 import { SweepPool, FIELDS } from './sweep-pool.js';
+import { MAP_FIELDS } from './map-grid.js';
 import { MAIN_THREAD_STEPS } from './defs.js';
 
 /** `points` values of ω from `min` to `max`, evenly spaced on a log or a linear scale. */
@@ -19,20 +20,23 @@ export function omegaGrid(min, max, points, log) {
  * A stand-in for the pool when Web Workers cannot start: the same interface, computing one ω
  * at a time on the main thread between tasks, each call under the main thread's step budget
  * (MAIN_THREAD_STEPS, some 50 ms), so the page never freezes for long; a point over it fails
- * the sweep with the engine's message, as a worker's over its own budget does.
+ * the sweep with the engine's message, as a worker's over its own budget does. A map's request
+ * (`map`) is computed one row per task (`mapPacked`), each cell under the same budget.
  */
 export class MainThreadPool {
-  constructor(sweepPacked) {
+  constructor(sweepPacked, mapPacked) {
     this.sweepPacked = sweepPacked;
+    this.mapPacked = mapPacked;
     this.ready = Promise.resolve();
   }
 
-  run({ params, settings, omegas, onProgress }) {
+  run(request) {
+    return request.map ? this.runMap(request) : this.runSweep(request);
+  }
+
+  /** Calls `task(i)` for i = 0…n−1, one per macrotask, until done, failed or cancelled. */
+  tasks(n, task, result, onProgress) {
     let cancelled = false;
-    const n = omegas.length;
-    const result = {};
-    for (const f of FIELDS) result[f] = new Float64Array(n);
-    const sliced = { ...settings, max_steps: Math.min(settings.max_steps ?? Infinity, MAIN_THREAD_STEPS) };
     const promise = new Promise((resolve, reject) => {
       let i = 0;
       const step = () => {
@@ -43,10 +47,9 @@ export class MainThreadPool {
           return;
         }
         try {
-          const data = this.sweepPacked(params, sliced, omegas.slice(i, i + 1));
-          FIELDS.forEach((f, b) => (result[f][i] = data[b]));
+          task(i);
           i += 1;
-          onProgress?.(i, n);
+          onProgress?.(i, n, result);
         } catch (err) {
           reject(err instanceof Error ? err : new Error(String(err)));
           return;
@@ -57,6 +60,33 @@ export class MainThreadPool {
       setTimeout(step, 0);
     });
     return { promise, cancel: () => (cancelled = true) };
+  }
+
+  /** A map, one row per task: a row of even 400 cells of the exact method takes some 25 ms. */
+  runMap({ params, settings, map, onProgress }) {
+    const { spec, omega } = map;
+    const cols = spec.x.points;
+    const result = { steps: 0 };
+    for (const f of MAP_FIELDS) result[f] = new Float64Array(cols * spec.y.points).fill(NaN);
+    const sliced = { ...settings, max_steps: Math.min(settings.max_steps ?? Infinity, MAIN_THREAD_STEPS) };
+    const row = (j) => {
+      const data = this.mapPacked(params, sliced, omega, spec, j, j + 1);
+      MAP_FIELDS.forEach((f, b) => result[f].set(data.subarray(b * cols, (b + 1) * cols), j * cols));
+      result.steps += data[MAP_FIELDS.length * cols];
+    };
+    return this.tasks(spec.y.points, row, result, onProgress);
+  }
+
+  runSweep({ params, settings, omegas, onProgress }) {
+    const n = omegas.length;
+    const result = {};
+    for (const f of FIELDS) result[f] = new Float64Array(n);
+    const sliced = { ...settings, max_steps: Math.min(settings.max_steps ?? Infinity, MAIN_THREAD_STEPS) };
+    const point = (i) => {
+      const data = this.sweepPacked(params, sliced, omegas.slice(i, i + 1));
+      FIELDS.forEach((f, b) => (result[f][i] = data[b]));
+    };
+    return this.tasks(n, point, result, onProgress && ((done, total) => onProgress(done, total)));
   }
 }
 
@@ -77,17 +107,17 @@ const READY_MS = 20_000;
 export class Curves {
   /**
    * @param {object} hooks  onResult(curves), onState(state, text, fraction), onError(message),
-   *                        onNotice(message); `sweepPacked` is the engine's function for the
-   *                        main-thread fallback.
+   *                        onNotice(message); `sweepPacked` and `mapPacked` are the engine's
+   *                        functions for the main-thread fallback (which the maps share).
    */
-  constructor({ onResult, onState, onError, onNotice, sweepPacked, pool = {} }) {
+  constructor({ onResult, onState, onError, onNotice, sweepPacked, mapPacked, pool = {} }) {
     this.hooks = { onResult, onState, onError };
     this.generation = 0;
     this.jobs = [];
     this.latest = null;
     this.waiting = null; // the newest request, not started yet
     this.coarseRunning = false;
-    this.fallback = new MainThreadPool(sweepPacked);
+    this.fallback = new MainThreadPool(sweepPacked, mapPacked);
     const toPage = (why) => {
       onNotice(`The curves are computed on the page instead of in Web Workers (${why}): more slowly, and only where each point takes under ${MAIN_THREAD_STEPS.toLocaleString('en')} steps.`);
       this.pool = this.fallback;
@@ -173,6 +203,8 @@ export class Curves {
             params: request.params,
             settings,
             omegas,
+            // Both coarse pictures (the curves', then the map's) before either refined one.
+            priority: stage === 'coarse' ? 0 : 2,
             onProgress: (d) => {
               done[k] = d;
               const sum = done.reduce((a, b) => a + b, 0);

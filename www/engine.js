@@ -159,6 +159,11 @@ export class Engine {
     return this.call((sim) => sim.draw_curve(canvas, kind, omegas, values, overlay, log));
   }
 
+  /** Draws a design map; returns where its cells are and its best cell (`draw_map`). */
+  drawMap(canvas, spec, values, quantity, contours) {
+    return this.call((sim) => sim.draw_map(canvas, spec, values, quantity, contours));
+  }
+
   historySeries() {
     return this.call((sim) => sim.history_series());
   }

@@ -3,6 +3,7 @@
  * Numbers are written with String(x), the shortest text that reads back as the same double.
  */
 import { FIELDS } from './sweep-pool.js';
+import { MAP_FIELDS } from './map-grid.js';
 
 /** Offers `blob` as a download named `name`. */
 export function download(name, blob) {
@@ -53,6 +54,25 @@ export function sweepCsv(curves, names, { header = [] } = {}) {
   for (const [model, r] of results) {
     for (let i = 0; i < r.omega.length; i++) {
       lines.push([model, ...FIELDS.map((f) => String(r[f][i]))].join(','));
+    }
+  }
+  return lines.join('\n') + '\n';
+}
+
+/**
+ * A design map as CSV text, as the native CLI's `vibromotor map` writes it: the two axes'
+ * names, then the characteristics, one row per cell, x varying fastest.
+ */
+export function mapCsv(map, { header = [] } = {}) {
+  const lines = header.map((h) => `# ${h}`);
+  const fields = MAP_FIELDS;
+  lines.push([map.spec.x.axis, map.spec.y.axis, ...fields].join(','));
+  const v = map.values;
+  for (let j = 0; j < map.ny; j++) {
+    for (let i = 0; i < map.nx; i++) {
+      const k = j * map.nx + i;
+      const cells = fields.map((f) => (f === 'converged' ? String(v.converged[k] === 1) : String(v[f][k])));
+      lines.push([String(map.x[i]), String(map.y[j]), ...cells].join(','));
     }
   }
   return lines.join('\n') + '\n';

@@ -25,6 +25,7 @@ import { addPngButtons } from './export.js';
 import { fit, wireAnimation, wireExports, wireShare, watchPixelRatio, HashWriter } from './wiring.js';
 import { showReadouts, showWarnings, showLinkNotice, modelNames, fmt, SweepStatus } from './readouts.js';
 import { Presentation } from './presentation.js';
+import { MapPanel } from './map-panel.js';
 import { wireGuide } from './guide.js';
 
 const $ = (id) => document.getElementById(id);
@@ -129,6 +130,7 @@ export async function start() {
     redrawAll();
     dirty.hash = true;
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
+    mapPanel.refresh({ patient: sliding });
     refreshPanel();
     return null;
   }
@@ -219,6 +221,7 @@ export async function start() {
     rule.value = state.rule;
     $('param-model').value = state.model;
     $('param-window').value = String(state.window);
+    mapPanel.sync();
     refreshPanel();
   }
 
@@ -255,6 +258,7 @@ export async function start() {
   const sweepStatus = new SweepStatus({ progress: $('sweep-progress'), text: $('sweep-text'), boxes: [$('box-eta'), $('curves')] }, PROGRESS_INTERVAL);
   const curvesRunner = new Curves({
     sweepPacked: wasm.sweep_packed,
+    mapPacked: wasm.map_packed,
     pool: { module, ...workerOptions() },
     onResult: (c) => {
       curves = c;
@@ -315,7 +319,7 @@ export async function start() {
   function restoreFromHash(text = location.hash) {
     edits.end();
     refusal = null;
-    const check = (name, s) => pageCheck(name, s[name], s) ?? engine.check(s);
+    const check = (name, s) => (name === 'map' ? mapPanel.check(s) : pageCheck(name, s[name], s) ?? engine.check(s));
     const link = linkState(text, defaults, check);
     if (attempt(link.next, ['mu'])) {
       const runs = (s) => {
@@ -342,6 +346,7 @@ export async function start() {
       dirty.curves = true;
       schematic.dirty = true;
       cursors.measure();
+      mapPanel.dirty = true;
     }
   };
   const schematic = new Schematic($('schematic'));
@@ -352,6 +357,21 @@ export async function start() {
   watchPixelRatio(refit);
   addPngButtons(allCanvases); // each canvas in a positioned wrapper, which the cursors need
   const cursors = new HistoryCursors(HISTORY_IDS.map($));
+  // The design map, on the curves' workers. Its own settings change the state without a run
+  // of the engine (there is nothing to run for them); a click on a cell is an edit like any.
+  const mapPanel = new MapPanel({
+    wasm,
+    engine,
+    getState: () => state,
+    setState: (next) => {
+      state = next;
+      dirty.hash = true;
+    },
+    applyState: (next, changed) => applyState(next, changed),
+    pool: () => curvesRunner.pool,
+    ready: curvesRunner.ready,
+    schedule,
+  });
 
   const animation = wireAnimation(schematic);
 
@@ -366,6 +386,7 @@ export async function start() {
     sliding = false;
     hash.flush();
     curvesRunner.settle();
+    mapPanel.settle();
   });
   // A reload keeps what was typed and not yet applied: the reload's address is fixed before
   // the page hears of it, so the state, typing applied, is left in the session's storage for
@@ -451,6 +472,7 @@ export async function start() {
         drew = true;
       }
     }
+    if (mapPanel.draw()) drew = true;
     sweepStatus.show();
     if (drawFailure && drew) {
       // What was asked for was drawn, to the end: the failure is over.
@@ -515,7 +537,7 @@ export async function start() {
     cursors.place(schematic.t, schematic.playing);
     animation.sync();
     // (A playing schematic asks for its own frames: its tick marks it dirty, see onChange.)
-    if (!drawFailure?.hold && (Object.values(dirty).some(Boolean) || sweepStatus.pending)) schedule();
+    if (!drawFailure?.hold && (Object.values(dirty).some(Boolean) || sweepStatus.pending || mapPanel.pending)) schedule();
   }
 
   window.vibromotor = {
@@ -536,6 +558,7 @@ export async function start() {
     get curvesWhere() {
       return curvesRunner.where;
     },
+    map: mapPanel,
     defaults,
     applyState,
     schematic,

@@ -6,6 +6,7 @@
  * never reaches it, which is what keeps bad input from taking effect.
  */
 import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS } from './defs.js';
+import { MAP_DEFAULTS, MAP_KEYS, encodeMap, decodeMap, mapValuesOf } from './map-grid.js';
 
 /** The default state: the engine's parameters and settings, ω = 0.1, and the page's own. */
 export function defaultState(engineParams, engineSettings, engineOmega) {
@@ -18,7 +19,7 @@ export function defaultState(engineParams, engineSettings, engineOmega) {
   // A manual dt starts from a value safely under the paper's chatter bound (about 0.013).
   s.dt = 0.005;
   s['max-periods'] = engineSettings.max_periods;
-  return s;
+  return { ...s, ...MAP_DEFAULTS };
 }
 
 /** The engine's Params object for a state. */
@@ -62,6 +63,7 @@ export function encodeHash(s) {
   q.set('window', String(s.window));
   q.set('log', s.log ? '1' : '0');
   q.set('rule', s.rule);
+  encodeMap(s, q);
   return '#' + q.toString();
 }
 
@@ -90,7 +92,7 @@ export function decodeHash(hash) {
     return { values, texts, bad };
   }
   const q = new URLSearchParams(text.replace(/^#/, ''));
-  const known = new Set([...CONTROLS.map((c) => c.name), ...FLAG_FIELDS]);
+  const known = new Set([...CONTROLS.map((c) => c.name), ...FLAG_FIELDS, ...MAP_KEYS]);
   const twice = new Set();
   for (const key of new Set(q.keys())) {
     const all = q.getAll(key);
@@ -138,6 +140,7 @@ export function decodeHash(hash) {
     else if (k !== null && WINDOWS.includes(String(k))) values.window = String(k);
     else bad.push({ name: 'window', raw, reason: `expected ${WINDOWS.join(', ')} (periods shown)` });
   }
+  decodeMap(q, has, values, bad, parseNumber);
   return { values, texts, bad };
 }
 
@@ -166,6 +169,15 @@ export function linkState(hash, defaults, check) {
     if (err) bad.push({ name: c.name, raw: texts[c.name], reason: err });
     else next = cand;
   }
+  // The map's settings are one grid, checked as a whole (`check('map', …)`) against the
+  // parameters the link leaves: a grid refused leaves the map's defaults.
+  const map = mapValuesOf(values);
+  if (Object.keys(map).length > 0) {
+    const cand = { ...next, ...map };
+    const err = check('map', cand);
+    if (err) bad.push({ name: 'map', raw: Object.entries(map).map(([k, v]) => `${k}=${v}`).join('&'), reason: `${err}; the map keeps its defaults` });
+    else next = cand;
+  }
   return { next: sameness(next), values, texts, bad };
 }
 
@@ -180,6 +192,8 @@ export function linkStateByParts({ next, values, texts, bad }, defaults, runs) {
   let kept = { ...defaults };
   for (const k of FLAG_KEYS) kept[k] = next[k];
   if (runs(kept)) kept = { ...defaults };
+  // The map's settings run nothing here (they were checked with the link's parameters).
+  for (const k of MAP_KEYS) kept[k] = next[k];
   for (const c of CONTROLS) {
     if (!(c.name in values) || next[c.name] === kept[c.name]) continue;
     const cand = sameness({ ...kept, [c.name]: next[c.name] });

@@ -7,6 +7,8 @@
  *   await pool.ready;
  *   const job = pool.run({ params, settings, omegas, onProgress(done, total) {} });
  *   const result = await job.promise;                   // or job.cancel()
+ *   const map = pool.run({ params, settings, map: { spec, omega },     // a design map's rows
+ *                          onProgress(rows, total, partial) {} });
  *
  * `result` holds Float64Arrays omega, mean_v2, a_n, a_v, eta, energy_residual, periods and
  * converged (1/0), in the order of `omegas`, plus `steps` (integration steps in all) and `ms`
@@ -21,14 +23,28 @@
  * a worker has not started are dropped, so at most the chunk in hand is wasted. With
  * `settings.warm_start` the chunks are runs of neighbouring ω instead (see `contiguous`).
  *
+ * A map (`MapJob`) is cut into runs of whole rows instead, each one `map_packed` call, since
+ * the engine solves a row by continuation along it; its result holds MAP_FIELDS (map-grid.js),
+ * row-major, and `onProgress` gets the partial result too (NaN where a row is not in yet), for
+ * a picture that fills in.
+ *
+ * Priorities: a request's `priority` (lower first; a sweep's default 0, a map's 1) decides
+ * which job's chunks go out first, the oldest first among equals. The page gives the coarse
+ * curves 0, the coarse map 1, the refined curves 2 and the refined map 3, so that an edit
+ * brings a coarse picture of both within a frame or two, and no curve waits behind a second
+ * of map rows.
+ *
  * Failures: a worker that throws outside the engine, or falls silent for `stallMs` while it
  * holds chunks (killed, crashed, out of memory: a dead worker sends no word), is terminated and
  * replaced, and its chunks are handed to the others; a chunk that has outlived MAX_ATTEMPTS
  * workers fails its job. The engine's step budget bounds one call (it applies to a whole
- * chunk), so a live worker answers well within `stallMs`. A replacement that cannot load is
+ * chunk of ω, to each cell of a map's; a map's chunk is a few hundred cells of some 60 µs
+ * each), so a live worker answers well within `stallMs`. A replacement that cannot load is
  * retried a few times; when no worker is left, every job fails with the reason and `onBroken`
  * is told, so a sweep never waits for ever.
  */
+
+import { MAP_FIELDS } from './map-grid.js';
 
 /** The fields of a result, in the order of the blocks the engine packs. */
 export const FIELDS = [
@@ -41,6 +57,11 @@ export const FIELDS = [
   'periods',
   'converged',
 ];
+
+/** Cells in one chunk of a map's rows: at some 60 µs a cell with the exact method, about 25 ms
+ * of work, so that progress moves and a cancel waits little, while a worker goes back to its
+ * event loop rarely enough not to matter. */
+const MAP_CHUNK_CELLS = 400;
 
 /** Chunks handed to one worker ahead of time, so that it never waits for the next message. */
 const DEPTH = 2;
@@ -128,17 +149,20 @@ function contiguous(omegas, count) {
   return chunks;
 }
 
-/** One sweep request: its chunks, what has come back, and how its promise settles. */
+/**
+ * One request: its chunks, what has come back, and how its promise settles. A sweep's units
+ * are its ω; a map's (`MapJob`) are its rows.
+ */
 class Job {
-  constructor(pool, { params, settings, omegas, onProgress }) {
-    this.params = params ?? {};
-    this.settings = settings ?? {};
-    this.omegas = omegas instanceof Float64Array ? omegas : Float64Array.from(omegas ?? []);
-    this.onProgress = typeof onProgress === 'function' ? onProgress : null;
+  constructor(pool, request) {
+    this.params = request.params ?? {};
+    this.settings = request.settings ?? {};
+    this.onProgress = typeof request.onProgress === 'function' ? request.onProgress : null;
     this.started = performance.now();
-    const n = this.omegas.length;
-    const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
-    this.chunks = this.settings.warm_start ? contiguous(this.omegas, count) : interleave(n, count);
+    // Lower goes first (see the module comment); a sweep's default before a map's.
+    this.priority = request.priority ?? (request.map ? 1 : 0);
+    this.setup(request);
+    this.chunks = this.cut(pool);
     this.next = 0;
     // Chunks handed back by a worker that had to be replaced ({ indices, attempts }), handed
     // out again first.
@@ -146,13 +170,44 @@ class Job {
     this.done = 0;
     this.steps = 0;
     this.busyMs = 0;
-    this.result = {};
-    for (const f of FIELDS) this.result[f] = new Float64Array(n);
+    this.result = this.empty();
     this.settled = false;
     this.promise = new Promise((resolve, reject) => {
       this.resolve = resolve;
       this.reject = reject;
     });
+  }
+
+  /** Reads what the request asks for: its ω. */
+  setup({ omegas }) {
+    this.omegas = omegas instanceof Float64Array ? omegas : Float64Array.from(omegas ?? []);
+    this.units = this.omegas.length;
+  }
+
+  /** The ω cut into chunks (lists of indices). */
+  cut(pool) {
+    const n = this.units;
+    const count = Math.min(n, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil(n / MAX_CHUNK_POINTS)));
+    return this.settings.warm_start ? contiguous(this.omegas, count) : interleave(n, count);
+  }
+
+  /** The result's arrays before anything came back. */
+  empty() {
+    const result = {};
+    for (const f of FIELDS) result[f] = new Float64Array(this.units);
+    return result;
+  }
+
+  /** The message that hands a chunk to a worker, and what it transfers. */
+  message(id, indices) {
+    const omegas = new Float64Array(indices.length);
+    indices.forEach((i, j) => (omegas[j] = this.omegas[i]));
+    return [{ type: 'chunk', id, params: this.params, settings: this.settings, omegas }, [omegas.buffer]];
+  }
+
+  /** A chunk's points in words, for the message of a chunk that no worker survives. */
+  describe(indices) {
+    return `ω = ${indices.map((i) => this.omegas[i].toPrecision(3)).join(', ')}`;
   }
 
   /** Whether chunks are left to hand out. */
@@ -190,6 +245,77 @@ class Job {
       this.resolve(this.result);
     }
   }
+}
+
+/**
+ * A design map's request, `map` = { spec, omega }: map_packed's grid, and the ω of the cells
+ * where no axis is ω. Its units are the rows: each is computed by continuation along x in the
+ * engine, so a chunk is a run of whole rows (one map_packed call), of about MAP_CHUNK_CELLS
+ * cells, and the runs are handed out spread over the map (`spread`), so that a picture drawn
+ * from the rows in so far covers it evenly. The result holds MAP_FIELDS, each rows × points
+ * long, row-major, NaN until its row is in (which is how a partial map tells its holes).
+ */
+class MapJob extends Job {
+  setup({ map }) {
+    this.spec = map.spec;
+    this.omega = map.omega;
+    this.cols = map.spec.x.points;
+    this.units = map.spec.y.points;
+  }
+
+  cut(pool) {
+    const rows = this.units;
+    const count = Math.min(rows, Math.max(pool.size * CHUNKS_PER_WORKER, Math.ceil((rows * this.cols) / MAP_CHUNK_CELLS)));
+    const runs = [];
+    for (let k = 0; k < count; k++) {
+      const from = Math.floor((k * rows) / count);
+      const to = Math.floor(((k + 1) * rows) / count);
+      runs.push(Array.from({ length: to - from }, (_, r) => from + r));
+    }
+    return spread(count).map((k) => runs[k]);
+  }
+
+  empty() {
+    const result = {};
+    for (const f of MAP_FIELDS) result[f] = new Float64Array(this.units * this.cols).fill(NaN);
+    return result;
+  }
+
+  message(id, rows) {
+    const [from, to] = [rows[0], rows[rows.length - 1] + 1];
+    return [{ type: 'map', id, params: this.params, settings: this.settings, omega: this.omega, spec: this.spec, from, to }, []];
+  }
+
+  describe(rows) {
+    const y = this.spec.y;
+    return `rows ${rows[0] + 1}–${rows[rows.length - 1] + 1} of ${this.units} (${y.axis} from ${y.min} to ${y.max})`;
+  }
+
+  /** A run of rows comes back as map_packed packs it: MAP_FIELDS blocks of rows × points. */
+  store(rows, data, ms) {
+    const m = rows.length * this.cols;
+    const at = rows[0] * this.cols;
+    MAP_FIELDS.forEach((f, b) => this.result[f].set(data.subarray(b * m, (b + 1) * m), at));
+    this.steps += data[MAP_FIELDS.length * m];
+    this.busyMs += ms;
+    this.done += rows.length;
+  }
+}
+
+/**
+ * The order 0…count−1 spread out: each next index as far as can be from those before (by
+ * bit reversal), so that the first few chunks of a map already span it top to bottom.
+ */
+function spread(count) {
+  let bits = 0;
+  while (1 << bits < count) bits++;
+  const order = [];
+  for (let k = 0; k < 1 << bits; k++) {
+    let r = 0;
+    for (let b = 0; b < bits; b++) if (k & (1 << b)) r |= 1 << (bits - 1 - b);
+    if (r < count) order.push(r);
+  }
+  return order;
 }
 
 /** A fixed set of module workers sharing a queue of sweep jobs, oldest job first. */
@@ -286,7 +412,7 @@ export class SweepPool {
       if (job.settled) continue;
       const attempts = entry.attempts + (why ? 1 : 0);
       if (attempts >= MAX_ATTEMPTS) {
-        job.finish(new Error(`${why}, on ${attempts} workers in turn, with the same points (ω = ${entry.indices.map((i) => job.omegas[i].toPrecision(3)).join(', ')})`));
+        job.finish(new Error(`${why}, on ${attempts} workers in turn, with the same points (${job.describe(entry.indices)})`));
         this.forget(job);
       } else {
         job.retry.push({ indices: entry.indices, attempts });
@@ -356,11 +482,11 @@ export class SweepPool {
    *           onProgress?: (done: number, total: number) => void }} request
    */
   run(request) {
-    const job = new Job(this, request);
+    const job = request.map ? new MapJob(this, request) : new Job(this, request);
     if (this.broken) {
       job.promise.catch(() => {});
       job.finish(this.broken);
-    } else if (job.omegas.length === 0) {
+    } else if (job.units === 0) {
       job.finish();
     } else {
       this.jobs.push(job);
@@ -409,24 +535,26 @@ export class SweepPool {
     this.pump();
   }
 
+  /** The job to take a chunk from: the oldest pending one of the most urgent `priority`. */
+  first() {
+    let best = null;
+    for (const j of this.jobs) if (j.pending && (!best || j.priority < best.priority)) best = j;
+    return best;
+  }
+
   /** Hands out chunks of the oldest jobs to workers with room in their queue. */
   pump() {
     for (const slot of this.slots) {
       while (slot.ready && !slot.dead && slot.busy < DEPTH) {
-        const job = this.jobs.find((j) => j.pending);
+        const job = this.first();
         if (!job) return this.watch();
         const { indices, attempts } = job.take();
-        const omegas = new Float64Array(indices.length);
-        indices.forEach((i, j) => (omegas[j] = job.omegas[i]));
         const id = this.nextId++;
         this.inflight.set(id, { job, indices, attempts, slot });
         // An idle worker has nothing to say: its silence counts from its first chunk.
         if (slot.busy === 0) slot.heard = performance.now();
         slot.busy++;
-        slot.worker.postMessage(
-          { type: 'chunk', id, params: job.params, settings: job.settings, omegas },
-          [omegas.buffer],
-        );
+        slot.worker.postMessage(...job.message(id, indices));
       }
     }
     this.watch();
@@ -457,14 +585,14 @@ export class SweepPool {
       if (job.onProgress) {
         // A throwing callback must not stall the pool: report it after the bookkeeping.
         try {
-          job.onProgress(job.done, job.omegas.length);
+          job.onProgress(job.done, job.units, job.result);
         } catch (err) {
           queueMicrotask(() => {
             throw err;
           });
         }
       }
-      if (!job.settled && job.done === job.omegas.length) {
+      if (!job.settled && job.done === job.units) {
         job.finish();
         this.jobs = this.jobs.filter((j) => j !== job);
       }

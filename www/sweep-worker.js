@@ -5,9 +5,12 @@
  * Messages in:  { type: 'init', module? }   (first: the compiled engine, or nothing to load the
  *                 .wasm beside the package's script)
  *               { type: 'chunk', id, params, settings, omegas: Float64Array }
+ *               { type: 'map', id, params, settings, omega, spec, from, to }   (rows from…to−1
+ *                 of a design map, by map_packed)
  *               { type: 'drop', ids: number[] }   (chunks of a cancelled job, not yet started)
  * Messages out: { type: 'ready' } once the engine is loaded, or { type: 'fatal', message }
- *               { type: 'done', id, data: Float64Array, ms }   (8·n blocks, then total steps)
+ *               { type: 'done', id, data: Float64Array, ms }   (a sweep's 8 blocks of n, or a
+ *                 map's 7 of rows × points; then the work done)
  *               { type: 'error', id, message, broken }   (the engine's readable message;
  *                 broken: the engine trapped, and this worker must be replaced)
  *               { type: 'dropped', ids }   (chunks removed by a 'drop'; they get no answer)
@@ -16,7 +19,7 @@
  * but before the worker reached it is seen first: a cancelled job costs at most the chunk
  * already running.
  */
-import init, { sweep_packed_steps } from './pkg/vibromotor.js';
+import init, { map_packed, sweep_packed_steps } from './pkg/vibromotor.js';
 
 /** Chunks received and not yet started, oldest first. */
 const queue = [];
@@ -36,7 +39,10 @@ function messageOf(err) {
 function compute(chunk) {
   const t0 = performance.now();
   try {
-    const data = sweep_packed_steps(chunk.params, chunk.settings, chunk.omegas);
+    const data =
+      chunk.type === 'map'
+        ? map_packed(chunk.params, chunk.settings, chunk.omega, chunk.spec, chunk.from, chunk.to)
+        : sweep_packed_steps(chunk.params, chunk.settings, chunk.omegas);
     self.postMessage({ type: 'done', id: chunk.id, data, ms: performance.now() - t0 }, [
       data.buffer,
     ]);
@@ -91,7 +97,7 @@ self.onmessage = (event) => {
   const msg = event.data;
   if (msg.type === 'init') {
     load(msg.module);
-  } else if (msg.type === 'chunk') {
+  } else if (msg.type === 'chunk' || msg.type === 'map') {
     queue.push(msg);
     schedule();
   } else if (msg.type === 'drop') {
