@@ -31,10 +31,10 @@ export const mapAxis = (name) => MAP_AXES.find((a) => a.name === name);
 
 /** The quantities a map can show (the engine's names for `draw_map`), in words. */
 export const MAP_QUANTITIES = [
-  ['eta', 'η = A_n/A_v, coefficient of useful operation'],
-  ['mean_v2', 'mean du₂/dt, drift velocity of mass 2'],
-  ['a_n', 'A_n, useful work per period'],
-  ['a_v', 'A_v, work of the drive per period'],
+  ['eta', 'η = A_n/A_v (efficiency)'],
+  ['mean_v2', 'mean du₂/dt (drift velocity)'],
+  ['a_n', 'A_n (useful work per period)'],
+  ['a_v', 'A_v (work of the drive)'],
 ];
 
 /** The fields of a map cell, in the order of map_packed's blocks. */

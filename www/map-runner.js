@@ -46,6 +46,7 @@ export class MapRunner {
   cancel() {
     this.job?.cancel();
     this.job = null;
+    this.how = null;
     this.waiting = null;
     this.unrefined = null;
     this.coarseRunning = false;
@@ -83,6 +84,11 @@ export class MapRunner {
       this.run(request, this.generation, { skipCoarse: true });
       return true;
     }
+    // The drag's last request is still in its coarse stage: it goes on to the refined one.
+    if (this.how?.coarseOnly) {
+      this.how.coarseOnly = false;
+      return true;
+    }
     return false;
   }
 
@@ -102,7 +108,10 @@ export class MapRunner {
     const small = cells(coarse) === cells(request.spec);
     const stages = [];
     if (!skipCoarse || small) stages.push(['coarse', small ? request.spec : coarse]);
-    if (!small && !coarseOnly) stages.push(['refined', request.spec]);
+    if (!small) stages.push(['refined', request.spec]);
+    // Read at the end of the coarse stage: a drag that ends meanwhile clears it (`settle`).
+    const how = { coarseOnly };
+    this.how = how;
     if (skipCoarse && !small) {
       this.coarse = this.coarse?.request === request ? this.coarse : null;
     } else {
@@ -111,6 +120,12 @@ export class MapRunner {
     let last = null;
     try {
       for (const [stage, spec] of stages) {
+        if (stage === 'refined' && how.coarseOnly) {
+          this.how = null;
+          this.unrefined = request;
+          this.onState('coarse', `coarse map (${coarse.x.points} × ${coarse.y.points}) while you drag; refined when you let go`, 1);
+          return;
+        }
         const axes = this.axesOf(request, spec);
         const base = { request, spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, label: request.label };
         const total = cells(spec);
@@ -145,12 +160,8 @@ export class MapRunner {
           return;
         }
       }
-      if (coarseOnly && !small) {
-        this.unrefined = request;
-        this.onState('coarse', `coarse map (${coarse.x.points} × ${coarse.y.points}) while you drag; refined when you let go`, 1);
-      } else {
-        this.onState('done', `${last.nx} × ${last.ny} cells in ${Math.round(last.ms)} ms`, 1);
-      }
+      this.how = null;
+      this.onState('done', `${last.nx} × ${last.ny} cells in ${Math.round(last.ms)} ms`, 1);
     } catch (err) {
       if (err?.name === 'AbortError' || !current()) return;
       this.coarseRunning = false;

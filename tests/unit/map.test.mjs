@@ -218,6 +218,23 @@ test('during a drag: inputs wait for the coarse stage, stop there, and the end r
   assert.equal(r.settle(), false);
 });
 
+test('a drag that ends while its last coarse stage runs goes on to the refined map', async () => {
+  const pool = fakePool();
+  const { r, seen } = runner(pool);
+  r.start(request(), { patient: true });
+  await tick();
+  // The pointer is let go before the coarse map is in: nothing waits, nothing is left coarse yet.
+  assert.equal(r.settle(), true);
+  pool.jobs[0].answer();
+  await tick();
+  assert.equal(pool.jobs.length, 2);
+  assert.equal(pool.jobs[1].request.map.spec.x.points, 120);
+  pool.jobs[1].answer();
+  await tick();
+  assert.deepEqual(seen.results, ['coarse 24x24', 'refined 120x120']);
+  assert.equal(seen.states.at(-1), 'done');
+});
+
 test('a new request cancels the running one; a failure says why and leaves the runner usable', async () => {
   const pool = fakePool();
   const { r, seen } = runner(pool);

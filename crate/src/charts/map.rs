@@ -277,11 +277,20 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
             ShapeStyle::from(&INK).stroke_width(theme.px(1.5)),
         ))
         .map_err(js_err)?;
+        // On a narrow map (a phone) the words take two lines rather than run over the bar.
+        let room = (place.right - place.left - px(20.0)).max(0) as u32;
+        let wide = root
+            .estimate_text_size(words, &font)
+            .is_ok_and(|(w, _)| w > room);
+        let lines = match words.split_once(" at ") {
+            Some((what, at)) if wide => vec![what.to_string(), format!("at {at}")],
+            _ => vec![words.clone()],
+        };
         draw_note(
             &root,
             (place.left + px(6.0), place.top + px(6.0)),
             &font,
-            std::slice::from_ref(words),
+            &lines,
             px(4.0),
         )?;
     }

@@ -202,24 +202,20 @@ impl Simulator {
             .filter(|(_, v)| v.is_finite())
             .max_by(|a, b| a.1.total_cmp(b.1))
             .map(|(k, &v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
+        // The parameters by their symbols, as the axis captions name them ("ω — …").
+        let symbol = |a: crate::Axis| a.caption().split(" — ").next().unwrap_or(a.name());
+        let (sx, sy) = (symbol(spec.x.axis), symbol(spec.y.axis));
         let words = best.map(|(k, bx, by, v)| {
             let text = format!(
-                "largest {} = {} at {} = {}, {} = {}",
+                "largest {} = {} at {sx} = {}, {sy} = {}",
                 kind.symbol(),
                 value(v),
-                spec.x.axis.name(),
                 value(bx),
-                spec.y.axis.name(),
                 value(by)
             );
             (k, text)
         });
-        let title = format!(
-            "{} over {} and {}",
-            kind.symbol(),
-            spec.x.axis.name(),
-            spec.y.axis.name()
-        );
+        let title = format!("{} over {sx} and {sy}", kind.symbol());
         let chart = MapChart {
             title: &title,
             x: &x,
