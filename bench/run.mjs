@@ -7,6 +7,7 @@
  *   node bench/run.mjs [--runs 15] [--loads 5] [--inputs 60] [--json out.json]
  *                      [--settings '{"tolerance":1e-7}']   (engine settings to try in SWEEP-120)
  *                      [--no-page]   (SWEEP-120 only, without the page measurements)
+ *                      [--no-map]   (without MAP-200×200)  [--map-runs 5]
  *                      [--native criterion.log]   (criterion's output, for the native rows)
  *
  * Build first (scripts/bench.sh does): `npm run build` (wasm-pack --release into www/pkg, then
@@ -23,6 +24,7 @@ import { gzipSync } from 'node:zlib';
 
 import { serve } from './serve.mjs';
 import { measurePage } from './page.mjs';
+import { measureMap, measureNativeMap } from './map.mjs';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../tests/chromium.mjs';
 
 /** The tree to serve: this repository, or $BENCH_ROOT (a copy with another build). */
@@ -112,6 +114,23 @@ function parseCriterion(text) {
   return out;
 }
 
+/** MAP-200×200's rows (issue 11): the page's workers, alone and after an edit, and natively. */
+function mapRows(m, native) {
+  if (m.note) return [['MAP-200×200 (ω × μ, exact), page', `n/a (${m.note})`, '', '']];
+  const a = m.alone;
+  const e = m.edited;
+  const rows = [
+    ['MAP-200×200 (ω × μ, exact) to the full map, page (median)', `${fmt.ms(a.full)} (${fmt.ms(a.fullMin)}–${fmt.ms(a.fullMax)}; ${a.runs} runs, ${a.workers} workers, ${a.cells} cells)`, '≤ 1500 ms', verdict(a.full <= 1500)],
+    ['  first coarse picture drawn (median)', fmt.ms(a.coarse), '≤ 100 ms', verdict(a.coarse <= 100)],
+    ['  longest main-thread task meanwhile', Number.isFinite(a.longest) ? (a.longest > 0 ? fmt.ms(a.longest) : 'none over 50 ms') : 'n/a', '≤ 50 ms', verdict(Number.isFinite(a.longest) ? a.longest <= 50 : undefined)],
+    ['  the same after an edit of a (curves too): full / coarse', `${fmt.ms(e.full)} / ${fmt.ms(e.coarse)} (longest task ${e.longest > 0 ? fmt.ms(e.longest) : 'none over 50 ms'})`, '', ''],
+  ];
+  if (native) {
+    rows.push(['MAP-200×200 native CLI, all cores (median)', native.note ? `n/a (${native.note})` : `${fmt.ms(native.median)} (min ${fmt.ms(native.min)}, ${native.runs} runs)`, '≤ 1000 ms', verdict(native.note ? undefined : native.median <= 1000)]);
+  }
+  return rows;
+}
+
 /** PASS or MISS, or a dash where the figure could not be measured. */
 function verdict(ok) {
   return ok === undefined ? '-' : ok ? 'PASS' : 'MISS';
@@ -170,11 +189,13 @@ async function main() {
   });
   let h;
   let p;
+  let m;
   try {
     h = await runHarness(browser, base, runs, settings);
     p = process.argv.includes('--no-page')
       ? { loadNote: 'skipped', redrawNote: 'skipped', longtaskNote: 'skipped' }
       : await measurePage(browser, pageUrl, { loads, inputs });
+    m = process.argv.includes('--no-map') || process.argv.includes('--no-page') ? { note: 'skipped' } : await measureMap(browser, pageUrl, { runs: Number(option('map-runs', 5)) });
   } finally {
     await browser.close();
     server.close();
@@ -203,6 +224,7 @@ async function main() {
       ? [['  of which handler / frame callbacks / paint', `${fmt.ms(p.redrawFrame.handler)} / ${fmt.ms(p.redrawFrame.frame)} / ${fmt.ms(p.redrawFrame.paint)} (medians each)`, '', '']]
       : []),
     ['longest main-thread task during sweeps', p.longtask ? `${p.longtask.count ? fmt.ms(p.longtask.longest) : 'none over 50 ms'} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each asking for new curves)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
+    ...mapRows(m, process.argv.includes('--no-map') ? null : measureNativeMap(process.env.VIBROMOTOR_CLI ?? join(ROOT, 'target', 'release', 'vibromotor'))),
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
     ...nativeRows(native),
     ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
@@ -214,7 +236,7 @@ async function main() {
   if (loadBefore > 1.5) {
     console.log(`\nnote: the machine was busy (load average ${loadBefore.toFixed(1)} on ${h.cores} cores); the times are slower than on a quiet machine, the pool's most of all.`);
   }
-  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip }, null, 2));
+  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, map: m, wasmRaw, wasmGzip }, null, 2));
 }
 
 main().catch((err) => {

@@ -430,6 +430,13 @@ export class MapPanel {
     this.runner.start(request, { patient });
   }
 
+  /** Computes the map again from the start, as if its inputs had changed (the benchmark's). */
+  recompute() {
+    this.key = null;
+    this.shown = null;
+    this.refresh();
+  }
+
   /** A drag ended: its last map is computed in full. */
   settle() {
     this.runner.settle();
@@ -463,7 +470,9 @@ export class MapPanel {
       map = { spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, values: empty, stage: 'empty' };
       values = empty[q];
     }
-    const placed = this.engine.drawMap(this.canvas, map.spec, values, q, s['map-contours']);
+    // A partial map's contours would trace the seams between its rows and the coarse fill,
+    // and cost a third of a frame each time: they wait for the map to be complete.
+    const placed = this.engine.drawMap(this.canvas, map.spec, values, q, s['map-contours'] && map.stage !== 'partial');
     this.drawn = { map, placed, best: map.stage === 'refined' || map.stage === 'coarse' ? placed.best : undefined };
     this.drawnAt = now;
     $('map-best').disabled = !this.drawn.best;

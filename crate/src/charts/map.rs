@@ -96,21 +96,35 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
     let scale = Scale::for_values(chart.values);
     let (w, h) = (place.right - place.left, place.bottom - place.top);
 
-    // The cells, as one image.
+    // The cells, as one image. Each cell's colour is found once and each pixel column's cell
+    // once, then every row copied from them: a map is redrawn as its rows come in, and a
+    // colour per pixel (half a million on a wide screen) cost the page's main thread several
+    // times more.
+    let colours: Vec<[u8; 4]> = chart
+        .values
+        .iter()
+        .map(|&v| {
+            let [r, g, b] = scale.colour(v);
+            [r, g, b, 255]
+        })
+        .collect();
+    let columns: Vec<usize> = (0..w)
+        .map(|qx| {
+            ((qx as f64 + 0.5) / w as f64 * nx as f64)
+                .floor()
+                .min(nx as f64 - 1.0) as usize
+        })
+        .collect();
     let mut pixels = vec![0u8; (w * h * 4) as usize];
-    for py in 0..h {
+    for (py, line) in pixels.chunks_exact_mut((w * 4) as usize).enumerate() {
         let j = ny
             - 1
             - ((py as f64 + 0.5) / h as f64 * ny as f64)
                 .floor()
                 .min(ny as f64 - 1.0) as usize;
-        for qx in 0..w {
-            let i = ((qx as f64 + 0.5) / w as f64 * nx as f64)
-                .floor()
-                .min(nx as f64 - 1.0) as usize;
-            let [r, g, b] = scale.colour(chart.values[j * nx + i]);
-            let at = ((py * w + qx) * 4) as usize;
-            pixels[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+        let row = &colours[j * nx..(j + 1) * nx];
+        for (px, &i) in line.chunks_exact_mut(4).zip(&columns) {
+            px.copy_from_slice(&row[i]);
         }
     }
     let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(&pixels), w as u32, h as u32)?;
