@@ -159,9 +159,9 @@ export class Engine {
     return this.call((sim) => sim.draw_curve(canvas, kind, omegas, values, overlay, log));
   }
 
-  /** Draws a design map; returns where its cells are and its best cell (`draw_map`). */
-  drawMap(canvas, spec, values, quantity, contours) {
-    return this.call((sim) => sim.draw_map(canvas, spec, values, quantity, contours));
+  /** Draws a design map, marking cell `best`; returns where its cells are (`draw_map`). */
+  drawMap(canvas, spec, values, quantity, contours, best) {
+    return this.call((sim) => sim.draw_map(canvas, spec, values, quantity, contours, best));
   }
 
   historySeries() {

@@ -152,6 +152,35 @@ export function cellCentre(placed, nx, ny, i, j) {
   };
 }
 
+/**
+ * The best cell of `values` (the quantity drawn) on map `map` at state `s`, or undefined: the
+ * fastest forward drift for mean du₂/dt and the largest A_v, but for η and A_n the most useful
+ * work, which under a load (f₂ < 0) is the most negative: A_n = f₂·∫du₂/dt is the work of the
+ * load, negative while the drive wins against it. So η and A_n count with the sign of f₂ — the
+ * state's, or the cell's own when f₂ is an axis; a load that pushes mass 2 backwards makes
+ * them positive again, and such a cell is then no candidate. (The chart marks what is chosen.)
+ */
+export function bestCell(map, values, quantity, s) {
+  const signed = quantity === 'eta' || quantity === 'a_n';
+  const f2x = map.spec.x.axis === 'f2';
+  const f2y = map.spec.y.axis === 'f2';
+  let best;
+  let most = -Infinity;
+  for (let j = 0; j < map.ny; j++) {
+    for (let i = 0; i < map.nx; i++) {
+      const k = j * map.nx + i;
+      const v = values[k];
+      if (!Number.isFinite(v)) continue;
+      const u = signed ? v * Math.sign(f2x ? map.x[i] : f2y ? map.y[j] : s.f2) : v;
+      if (u > most) {
+        most = u;
+        best = k;
+      }
+    }
+  }
+  return best;
+}
+
 /** Whether cell k of a (partial) map result has been computed: `converged` is 0 or 1 then. */
 export const computed = (values, k) => !Number.isNaN(values.converged[k]);
 

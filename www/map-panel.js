@@ -13,7 +13,7 @@
  * shows at the axis' fields, nothing is applied and the map shown stays.
  */
 import { el } from './controls.js';
-import { MAP_AXES, MAP_QUANTITIES, mapAxis, specOf, mapKey, cellState, cellFields, cellAt, cellCentre, composite, computed, mapPageCheck, MAP_FIELDS } from './map-grid.js';
+import { MAP_AXES, MAP_QUANTITIES, mapAxis, specOf, mapKey, cellState, cellFields, cellAt, cellCentre, composite, computed, bestCell, mapPageCheck, MAP_FIELDS } from './map-grid.js';
 import { MapRunner } from './map-runner.js';
 import { paramsOf, settingsOf, encodeHash, parseNumber } from './state.js';
 import { fmt, modelNames, SweepStatus } from './readouts.js';
@@ -172,7 +172,8 @@ export class MapPanel {
     const s = this.getState();
     const [x, y] = [mapAxis(s['map-x']), mapAxis(s['map-y'])];
     const fixed = s['map-x'] === 'omega' || s['map-y'] === 'omega' ? '' : ` at ω = ${fmt(s.omega)}`;
-    $('map-info').textContent = `Every cell is the steady state of the ${modelNames(s)[0]}, by the exact integrator${fixed}, with the other parameters in effect. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
+    const best = s.f2 < 0 || s['map-x'] === 'f2' || s['map-y'] === 'f2' ? ' (for η and A_n under a load f₂ < 0, the most negative: the most work done against the load)' : '';
+    $('map-info').textContent = `Every cell is the steady state of the ${modelNames(s)[0]}, by the exact integrator${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
   }
 
   /**
@@ -472,7 +473,7 @@ export class MapPanel {
     }
     // A partial map's contours would trace the seams between its rows and the coarse fill,
     // and cost a third of a frame each time: they wait for the map to be complete.
-    const placed = this.engine.drawMap(this.canvas, map.spec, values, q, s['map-contours'] && map.stage !== 'partial');
+    const placed = this.engine.drawMap(this.canvas, map.spec, values, q, s['map-contours'] && map.stage !== 'partial', bestCell(map, values, q, s));
     this.drawn = { map, placed, best: map.stage === 'refined' || map.stage === 'coarse' ? placed.best : undefined };
     this.drawnAt = now;
     $('map-best').disabled = !this.drawn.best;

@@ -256,7 +256,7 @@ fn a_map_paints_its_cells_in_order_and_marks_the_best() {
         .map(|k| (k % 5) as f64 + 0.1 * (k / 5) as f64)
         .collect();
     let placed = sim
-        .draw_map(c.clone(), spec.clone(), &values, "eta", true)
+        .draw_map(c.clone(), spec.clone(), &values, "eta", true, None)
         .unwrap();
     let get = |k: &str| {
         js_sys::Reflect::get(&placed, &k.into())
@@ -280,7 +280,7 @@ fn a_map_paints_its_cells_in_order_and_marks_the_best() {
     assert_eq!(index, 19.0);
     // Values of both signs take the diverging map: light in the middle, darker at both ends.
     let signed: Vec<f64> = (0..20).map(|k| (k % 5) as f64 - 2.0).collect();
-    sim.draw_map(c.clone(), spec.clone(), &signed, "eta", false)
+    sim.draw_map(c.clone(), spec.clone(), &signed, "eta", false, None)
         .unwrap();
     let bytes = pixels(&c);
     let (a, m, b) = (
@@ -298,9 +298,30 @@ fn a_map_paints_its_cells_in_order_and_marks_the_best() {
     );
     // A mismatched size is refused with a message.
     let e = sim
-        .draw_map(c, spec, &values[..19], "eta", false)
+        .draw_map(c.clone(), spec.clone(), &values[..19], "eta", false, None)
         .unwrap_err();
     assert!(message(e).contains("needs 20 values"));
+    // The page may choose the best cell (the most negative η under a load): that one is
+    // marked and returned; a choice out of range or without a value falls back to the largest.
+    let index_of = |placed: JsValue| {
+        let best = js_sys::Reflect::get(&placed, &"best".into()).unwrap();
+        js_sys::Reflect::get(&best, &"index".into())
+            .unwrap()
+            .as_f64()
+            .unwrap()
+    };
+    let chosen = sim
+        .draw_map(c.clone(), spec.clone(), &signed, "eta", false, Some(5))
+        .unwrap();
+    assert_eq!(index_of(chosen), 5.0);
+    let mut holes = values.clone();
+    holes[3] = f64::NAN;
+    for bad in [Some(3), Some(99)] {
+        let placed = sim
+            .draw_map(c.clone(), spec.clone(), &holes, "eta", false, bad)
+            .unwrap();
+        assert_eq!(index_of(placed), 19.0, "{bad:?}");
+    }
 }
 
 #[wasm_bindgen_test]

@@ -3,7 +3,7 @@
 // patience and cancellation with a stand-in pool.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { MAP_DEFAULTS, MAP_FIELDS, specOf, mapKey, cellState, cellFields, cellAt, composite, encodeMap, decodeMap } from '../../www/map-grid.js';
+import { MAP_DEFAULTS, MAP_FIELDS, specOf, mapKey, cellState, cellFields, cellAt, composite, bestCell, encodeMap, decodeMap } from '../../www/map-grid.js';
 import { MapRunner, coarseSpec } from '../../www/map-runner.js';
 import { MainThreadPool } from '../../www/curves.js';
 import { encodeHash, decodeHash, linkState, paramsOf, parseNumber } from '../../www/state.js';
@@ -70,6 +70,20 @@ test('rows not in yet are drawn from the coarse map, those in from their own val
   // Row 2 is the coarse row 1; columns 0, 1, 2, 3, 4 the coarse columns 0, 1, 1, 2, 2 (rounded).
   assert.deepEqual(Array.from(out.subarray(10, 15)), [110, 111, 111, 112, 112]);
   assert.deepEqual(Array.from(composite(refined, null, 'eta').subarray(10, 15)).map(Number.isNaN), [true, true, true, true, true]);
+});
+
+test('the best cell: the largest value, but η and A_n with the sign of f₂ (a load counts negative)', () => {
+  const map = { spec: { x: { axis: 'omega' }, y: { axis: 'mu' } }, nx: 3, ny: 2, x: [1, 2, 3], y: [1, 2] };
+  const eta = [0.1, NaN, -0.3, 0.2, -0.1, 0.05];
+  assert.equal(bestCell(map, eta, 'eta', { f2: 0.001 }), 3);
+  assert.equal(bestCell(map, eta, 'eta', { f2: -0.001 }), 2, 'under a load the most negative η is the most useful');
+  assert.equal(bestCell(map, eta, 'a_n', { f2: -0.001 }), 2);
+  assert.equal(bestCell(map, eta, 'mean_v2', { f2: -0.001 }), 3, 'the fastest drift, load or not');
+  // f₂ as an axis: each cell's own sign. Row 0 has f₂ = −0.01, row 1 f₂ = +0.01.
+  const overF2 = { ...map, spec: { x: { axis: 'omega' }, y: { axis: 'f2' } }, y: [-0.01, 0.01] };
+  assert.equal(bestCell(overF2, [0.1, NaN, -0.3, 0.2, -0.1, 0.25], 'eta', { f2: 0.001 }), 2);
+  assert.equal(bestCell(overF2, [0.1, NaN, -0.03, 0.2, -0.1, 0.25], 'eta', { f2: 0.001 }), 5);
+  assert.equal(bestCell(map, [NaN, NaN, NaN, NaN, NaN, NaN], 'eta', { f2: 1 }), undefined);
 });
 
 test('the map settings round-trip through the URL, and bad ones are named', () => {

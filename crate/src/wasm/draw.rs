@@ -182,9 +182,12 @@ impl Simulator {
 
     /// Draws a map of one characteristic (`quantity`: "eta", "mean_v2", "a_n" or "a_v") over
     /// the grid `spec`, its `values` row-major (NaN where a cell is not computed yet), with
-    /// contour lines if asked, the current state ringed and the cell with the largest value
-    /// marked. Returns `{ left, top, right, bottom }` of the cells in device pixels, and
-    /// `best: { index, x, y, value }` (undefined when no cell has a value).
+    /// contour lines if asked, the current state ringed and a best cell marked: cell `best` if
+    /// given (the page's choice: under a load f2 < 0, η and A_n are negative and the most
+    /// useful cell is the most negative, a rule of the page's that the chart need not know),
+    /// else the one with the largest value. Returns `{ left, top, right, bottom }` of the
+    /// cells in device pixels, and `best: { index, x, y, value }` (undefined when no cell has
+    /// a value).
     pub fn draw_map(
         &self,
         canvas: HtmlCanvasElement,
@@ -192,22 +195,30 @@ impl Simulator {
         values: &[f64],
         quantity: &str,
         contours: bool,
+        best: Option<usize>,
     ) -> Result<JsValue, JsValue> {
         let spec = read_spec(spec)?;
         let kind = Kind::parse(quantity)?;
         let (x, y) = (spec.x.values(), spec.y.values());
-        let best = values
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.is_finite())
-            .max_by(|a, b| a.1.total_cmp(b.1))
-            .map(|(k, &v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
+        let chosen = best.filter(|&k| values.get(k).is_some_and(|v| v.is_finite()));
+        let best = chosen
+            .map(|k| (k, values[k]))
+            .or_else(|| {
+                values
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .filter(|(_, v)| v.is_finite())
+                    .max_by(|a, b| a.1.total_cmp(&b.1))
+            })
+            .map(|(k, v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
+        let which = if chosen.is_some() { "best" } else { "largest" };
         // The parameters by their symbols, as the axis captions name them ("ω — …").
         let symbol = |a: crate::Axis| a.caption().split(" — ").next().unwrap_or(a.name());
         let (sx, sy) = (symbol(spec.x.axis), symbol(spec.y.axis));
         let words = best.map(|(k, bx, by, v)| {
             let text = format!(
-                "largest {} = {} at {sx} = {}, {sy} = {}",
+                "{which} {} = {} at {sx} = {}, {sy} = {}",
                 kind.symbol(),
                 value(v),
                 value(bx),
