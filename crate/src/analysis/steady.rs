@@ -102,7 +102,24 @@ pub(crate) fn solve<I: Integrator>(
         work += sums.steps;
         let (from, to) = (integrator.point(&before), integrator.point(&state));
         let change = relative_change(periodic_part(from), periodic_part(to), &sums, period, omega);
-        let converged = integrator.settled(change, last_change, settings.tolerance);
+        // The Newton step from the period's start, where it may decide convergence: only
+        // from a record of the period, and where the jump is made (same mode at both ends).
+        let step = (accelerate && integrator.settles_by_newton_step())
+            .then(|| {
+                let mut probe = state;
+                match integrator.jump(&before, &mut probe, &record) {
+                    Jump::Done { .. } => Some(relative_change(
+                        periodic_part(from),
+                        periodic_part(integrator.point(&probe)),
+                        &sums,
+                        period,
+                        omega,
+                    )),
+                    _ => None,
+                }
+            })
+            .flatten();
+        let converged = integrator.settled(change, last_change, settings.tolerance, step);
         let out_of_work = work >= settings.max_steps && settings.periods.is_none();
         // A fixed number of periods (the paper's way) is integrated in full, converged or not.
         let done = converged && settings.periods.is_none();

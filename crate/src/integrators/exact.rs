@@ -34,6 +34,11 @@ use piece::Piece;
 /// before's) and is above [`FLOOR`], and stops where rounding stops it falling.
 const TOLERANCE: f64 = 1e-12;
 
+/// How far inside the tolerance a Newton step from the period's start must be for the period
+/// to be steady: the characteristics and the energy balance of a lightly damped drive (whose
+/// stored energy dwarfs the work per period) feel the start's distance from the orbit tenfold.
+const STEP_FRACTION: f64 = 0.1;
+
 /// A change below this is at rounding: done.
 const FLOOR: f64 = 1e-14;
 
@@ -191,13 +196,18 @@ impl Exact {
         mut jacobian: Option<&mut Matrix3<f64>>,
     ) {
         let end = s.t + span;
+        // One piece, restarted at each switch (see `Piece::restart`), built in place here
+        // rather than moved (it holds a few kilobytes).
+        let mut piece = Piece::new(self.mode(s), s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
         for switches in 0..=MAX_SWITCHES_PER_STEP {
             let left = end - s.t;
             if left <= 0.0 {
                 break;
             }
             let mode = self.mode(s);
-            let piece = Piece::new(mode, s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
+            if switches > 0 {
+                piece.restart(mode, s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
+            }
             sums.steps += 1;
             let root = if switches < MAX_SWITCHES_PER_STEP {
                 piece.first_crossing(left, &mut sums.steps)
@@ -215,10 +225,11 @@ impl Exact {
             if mode.kind != Kind::Free {
                 sums.engaged_time += tau;
             }
+            let basis = piece.basis_at(tau);
             if let Some(j) = jacobian.as_deref_mut() {
-                *j = piece.jacobian(tau) * *j;
+                *j = piece.jacobian_from(&basis) * *j;
             }
-            let [u1, u2, v1, v2] = piece.state(tau);
+            let [u1, u2, v1, v2] = piece.state_from(&basis);
             (s.u1, s.u2, s.v1, s.v2) = (u1, u2, v1, v2);
             s.t = if root.is_some() { s.t + tau } else { end };
             if root.is_some() {
@@ -261,8 +272,16 @@ impl Integrator for Exact {
         f64::INFINITY
     }
 
-    fn settled(&self, change: f64, last: f64, tolerance: f64) -> bool {
-        change <= tolerance.min(TOLERANCE) && (change <= FLOOR || change > STALL * last)
+    fn settled(&self, change: f64, last: f64, tolerance: f64, step: Option<f64>) -> bool {
+        let tolerance = tolerance.min(TOLERANCE);
+        change <= tolerance
+            && (step.is_some_and(|s| s <= STEP_FRACTION * tolerance)
+                || change <= FLOOR
+                || change > STALL * last)
+    }
+
+    fn settles_by_newton_step(&self) -> bool {
+        true
     }
 
     fn start(&self, p: Point) -> ExactState {

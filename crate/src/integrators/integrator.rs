@@ -75,9 +75,20 @@ pub(crate) trait Integrator {
     }
 
     /// Whether a period whose boundary states changed by `change` (the period before by
-    /// `last`) ends the search for the steady state with tolerance `tolerance`.
-    fn settled(&self, change: f64, _last: f64, tolerance: f64) -> bool {
+    /// `last`) ends the search for the steady state with tolerance `tolerance`; `step` is the
+    /// size of the Newton step from the period's start, on the same scale as `change`, where
+    /// [`Integrator::settles_by_newton_step`] asks for it.
+    fn settled(&self, change: f64, _last: f64, tolerance: f64, _step: Option<f64>) -> bool {
         change <= tolerance
+    }
+
+    /// Whether the size of the Newton step from a period's start may decide that the period
+    /// is steady. Where the Jacobian is exact, that step is the distance from the period's
+    /// start to the periodic orbit, to second order: a period that starts within the
+    /// tolerance of the orbit is steady, and a further period only to see the change fall to
+    /// rounding is not needed.
+    fn settles_by_newton_step(&self) -> bool {
+        false
     }
 
     /// The state at `p.t` with the given displacements and velocities, the rest (mode,

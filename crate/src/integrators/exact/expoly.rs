@@ -275,16 +275,41 @@ impl ExpPoly {
     }
 }
 
+/// The coefficients 1/(m+1)! of φ₁(x) = Σ xᵐ/(m+1)!, m = 0 … 17.
+const PHI1: [f64; 18] = {
+    let mut c = [1.0; 18];
+    let mut m = 1;
+    while m < 18 {
+        c[m] = c[m - 1] / (m + 1) as f64;
+        m += 1;
+    }
+    c
+};
+
 /// ∫₀^τ e^{zσ} dσ = τ·φ₁(zτ), φ₁(x) = (eˣ − 1)/x, without cancellation near x = 0.
 pub(crate) fn integral_of_exp(z: C64, tau: f64) -> C64 {
     let x = z * tau;
     if x.norm_sqr() < 0.25 {
-        // φ₁(x) = Σ xᵐ/(m+1)!: 18 terms leave less than 0.5¹⁸/19! ≈ 3e-23.
-        let mut term = C64::new(1.0, 0.0);
-        let mut sum = term;
-        for m in 1..18 {
-            term = term * x / (m + 1) as f64;
-            sum += term;
+        // φ₁(x) = Σ xᵐ/(m+1)!: 18 terms leave less than 0.5¹⁸/19! ≈ 3e-23. By Horner's rule
+        // on the coefficients' table: the characteristics' integrals take this path for
+        // every pair of terms whose exponents nearly cancel, and a division per term was the
+        // costliest arithmetic of a period.
+        // Only as many terms as |x| needs for a remainder below 1e-19 (|x|ᵐ/(m+1)!).
+        let r2 = x.norm_sqr();
+        let terms = if r2 == 0.0 {
+            return C64::new(tau, 0.0);
+        } else if r2 < 1e-8 {
+            5
+        } else if r2 < 1e-4 {
+            8
+        } else if r2 < 1e-2 {
+            11
+        } else {
+            PHI1.len()
+        };
+        let mut sum = C64::new(PHI1[terms - 1], 0.0);
+        for &c in PHI1[..terms - 1].iter().rev() {
+            sum = sum * x + c;
         }
         sum * tau
     } else {

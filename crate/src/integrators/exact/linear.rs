@@ -8,7 +8,7 @@
 use nalgebra::{Matrix2, Matrix3};
 
 use super::expoly::{Nodes, C64};
-use super::mode::{Kind, Mode, CONST, HARM, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W};
+use super::mode::{Kind, Mode, Response, CONST, HARM, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W};
 use crate::model::params::Params;
 
 /// Exponents closer than this (times the period) take the robust way.
@@ -65,13 +65,14 @@ pub(crate) fn build(
     let d = lin.d;
     let a = &lin.a;
     let [r1, r2] = quadratic_roots(a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
-    let lambda: Vec<C64> = if d == 3 {
-        vec![r1, r2, C64::new(a[2][2], 0.0)]
-    } else {
-        vec![r1, r2]
-    };
+    // Fixed arrays, not vectors: d ≤ 3, and a mode is solved for every ω a sweep visits.
+    let lambda: [C64; 3] = [r1, r2, C64::new(a[2][2], 0.0)];
+    let lambda = &lambda[..d];
     let iw = C64::new(0.0, omega);
-    let all: Vec<C64> = lambda.iter().copied().chain([iw, -iw, ZERO]).collect();
+    let mut all = [ZERO; 6];
+    all[..d].copy_from_slice(lambda);
+    all[d..d + 3].copy_from_slice(&[iw, -iw, ZERO]);
+    let all = &all[..d + 3];
     for (i, x) in all.iter().enumerate() {
         for y in &all[i + 1..] {
             if (x - y).norm() * period < GAP {
@@ -92,82 +93,89 @@ pub(crate) fn build(
             second
         }
     };
-    let mut vectors = vec![pair(r1), pair(r2)];
+    let mut vectors = [pair(r1), pair(r2), [ZERO; 3]];
     if d == 3 {
         let x = lambda[2];
         let block = Matrix2::new(x - m(0, 0), -m(0, 1), -m(1, 0), x - m(1, 1));
         let drive = nalgebra::Vector2::new(m(0, 2), m(1, 2));
         let v = block.try_inverse()? * drive;
-        vectors.push([v[0], v[1], C64::new(1.0, 0.0)]);
+        vectors[2] = [v[0], v[1], C64::new(1.0, 0.0)];
     }
     // The inverse of the eigenvector matrix: the modal coordinates of each unit coordinate.
     let mut full = Matrix3::<C64>::identity();
-    for (col, v) in vectors.iter().enumerate() {
+    for (col, v) in vectors[..d].iter().enumerate() {
         for row in 0..d {
             full[(row, col)] = v[row];
         }
     }
     let inverse = full.try_inverse()?;
-    let modal = |g: &[C64; 3]| -> Vec<C64> {
-        (0..d)
-            .map(|m| (0..d).map(|j| inverse[(m, j)] * g[j]).sum())
-            .collect()
+    let modal = |g: &[C64; 3]| -> [C64; 3] {
+        std::array::from_fn(|m| {
+            if m < d {
+                (0..d).map(|j| inverse[(m, j)] * g[j]).sum()
+            } else {
+                ZERO
+            }
+        })
     };
+    // The inputs' modal parts, the same for every output.
+    let gh = modal(&lin.harmonic);
+    let g0 = modal(&lin.constant.map(|c| C64::new(c, 0.0)));
 
     let mut nodes = Nodes::new(period);
-    let lam: Vec<usize> = lambda.iter().map(|&x| nodes.index(x)).collect();
-    let (n_iw, n_miw, n_zero) = (nodes.index(iw), nodes.index(-iw), nodes.index(ZERO));
+    let mut lam = [0usize; 3];
+    for (l, &x) in lam.iter_mut().zip(lambda) {
+        *l = nodes.index(x);
+    }
+    let n_iw = nodes.index(iw);
+    nodes.index(-iw);
+    let n_zero = nodes.index(ZERO);
     let mut basis: Vec<(usize, usize)> = (0..nodes.len()).map(|n| (n, 0)).collect();
     basis.push((n_zero, 1));
-    let term = |node: usize, k: usize| basis.iter().position(|&t| t == (node, k)).unwrap_or(0);
-    let zeros = || vec![ZERO; basis.len()];
-    let mut response: [[Vec<C64>; SOURCES]; OUTPUTS] =
-        std::array::from_fn(|_| std::array::from_fn(|_| zeros()));
+    // Every exponent once with power 0 (in node order), then σ¹ at zero.
+    let term = |node: usize, k: usize| if k == 0 { node } else { nodes.len() };
+    let mut response = Response::zeros(basis.len());
 
-    for (o, out) in response.iter_mut().enumerate() {
+    for o in 0..OUTPUTS {
         if o == U2 {
             continue;
         }
         let row = &lin.rows[o];
         // The output's part along each eigenvector.
-        let along: Vec<C64> = (0..d)
-            .map(|mi| (0..d).map(|i| vectors[mi][i] * row[i]).sum())
-            .collect();
+        let along: [C64; 3] =
+            std::array::from_fn(|mi| (0..d).map(|i| vectors[mi][i] * row[i]).sum());
         for (j, &slot) in lin.slots[..d].iter().enumerate() {
             for mi in 0..d {
-                out[slot][term(lam[mi], 0)] += along[mi] * inverse[(mi, j)];
+                response[(o, slot)][term(lam[mi], 0)] += along[mi] * inverse[(mi, j)];
             }
         }
         // The harmonic input: e[λ, iω] = (e^{iωσ} − e^{λσ})/(iω − λ) along each eigenvector.
-        let gh = modal(&lin.harmonic);
-        let g0 = modal(&lin.constant.map(|c| C64::new(c, 0.0)));
         for mi in 0..d {
             let h = along[mi] * gh[mi] / (iw - lambda[mi]);
-            out[HARM][term(n_iw, 0)] += h;
-            out[HARM][term(lam[mi], 0)] -= h;
+            response[(o, HARM)][term(n_iw, 0)] += h;
+            response[(o, HARM)][term(lam[mi], 0)] -= h;
             // The constant input: e[λ, 0] = (e^{λσ} − 1)/λ.
             let c = along[mi] * g0[mi] / lambda[mi];
-            out[CONST][term(lam[mi], 0)] += c;
-            out[CONST][term(n_zero, 0)] -= c;
+            response[(o, CONST)][term(lam[mi], 0)] += c;
+            response[(o, CONST)][term(n_zero, 0)] -= c;
         }
-        out[HARM][term(n_iw, 0)] += lin.direct_harmonic[o];
-        out[CONST][term(n_zero, 0)] += C64::new(lin.direct_constant[o], 0.0);
+        response[(o, HARM)][term(n_iw, 0)] += lin.direct_harmonic[o];
+        response[(o, CONST)][term(n_zero, 0)] += C64::new(lin.direct_constant[o], 0.0);
     }
     // u2 = u2(0) + ∫v2: each e^{νσ} integrates to (e^{νσ} − 1)/ν, the constant to σ.
-    response[U2][1][term(n_zero, 0)] = C64::new(1.0, 0.0);
-    let v2_all = response[V2].clone();
-    for (s, v2) in v2_all.iter().enumerate() {
-        for (t, c) in v2.iter().enumerate() {
-            let (node, k) = basis[t];
-            if *c == ZERO || k != 0 {
+    response[(U2, 1)][term(n_zero, 0)] = C64::new(1.0, 0.0);
+    for s in 0..SOURCES {
+        for (t, &(node, k)) in basis.iter().enumerate() {
+            let c = response[(V2, s)][t];
+            if c == ZERO || k != 0 {
                 continue;
             }
             if node == n_zero {
-                response[U2][s][term(n_zero, 1)] += *c;
+                response[(U2, s)][term(n_zero, 1)] += c;
             } else {
                 let nu = nodes.get(node);
-                response[U2][s][t] += c / nu;
-                response[U2][s][term(n_zero, 0)] -= c / nu;
+                response[(U2, s)][t] += c / nu;
+                response[(U2, s)][term(n_zero, 0)] -= c / nu;
             }
         }
     }
@@ -180,13 +188,12 @@ pub(crate) fn build(
         })
         .collect();
     let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
-    let _ = n_miw;
     let velocity_terms: Vec<usize> = (0..basis.len())
         .filter(|&t| basis[t].1 == 0)
         .filter(|&t| {
             [V1, V2, W].iter().any(|&o| {
-                response[o]
-                    .iter()
+                response
+                    .output(o)
                     .any(|r| r[t] != ZERO || r[conj[t]] != ZERO)
             })
         })

@@ -44,8 +44,8 @@ pub(crate) struct Mode {
     pub(crate) basis: Vec<(usize, usize)>,
     /// The index of each term's complex conjugate in the basis.
     pub(crate) conj: Vec<usize>,
-    /// `response[o][s]`: output o's coefficients over the basis for source slot s.
-    pub(crate) response: [[Vec<C64>; SOURCES]; OUTPUTS],
+    /// `response[(o, s)]`: output o's coefficients over the basis for source slot s.
+    pub(crate) response: Response,
     /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
     /// Re(Z·harmonic) + constant.
     pub(crate) coordinates: [([f64; 4], C64, f64); 4],
@@ -56,6 +56,57 @@ pub(crate) struct Mode {
     pub(crate) conj_node: Vec<usize>,
     /// The longest step at which the switching function is sampled to bracket its roots.
     pub(crate) scan: f64,
+}
+
+/// Each output's coefficients over a mode's basis for each source slot, in one block:
+/// `response[(o, s)]` is output o's for slot s.
+///
+/// One block, not a vector per output and slot: a mode is solved for every ω (and every
+/// parameter set) a sweep or a map visits, and thirty-six allocations cost as much as the
+/// solution's arithmetic.
+#[derive(Debug, Clone)]
+pub(crate) struct Response {
+    terms: usize,
+    data: Vec<C64>,
+}
+
+impl Response {
+    /// All zero, over a basis of `terms` terms.
+    pub(crate) fn zeros(terms: usize) -> Self {
+        Self {
+            terms,
+            data: vec![C64::new(0.0, 0.0); OUTPUTS * SOURCES * terms],
+        }
+    }
+
+    /// Output `o`'s coefficients for each source slot in turn.
+    pub(crate) fn output(&self, o: usize) -> impl Iterator<Item = &[C64]> {
+        let block = SOURCES * self.terms;
+        self.data[o * block..(o + 1) * block].chunks_exact(self.terms.max(1))
+    }
+
+    /// Makes output `to`'s coefficients those of output `from`.
+    pub(crate) fn copy_output(&mut self, from: usize, to: usize) {
+        let block = SOURCES * self.terms;
+        self.data
+            .copy_within(from * block..(from + 1) * block, to * block);
+    }
+}
+
+impl std::ops::Index<(usize, usize)> for Response {
+    type Output = [C64];
+
+    fn index(&self, (o, s): (usize, usize)) -> &[C64] {
+        let at = (o * SOURCES + s) * self.terms;
+        &self.data[at..at + self.terms]
+    }
+}
+
+impl std::ops::IndexMut<(usize, usize)> for Response {
+    fn index_mut(&mut self, (o, s): (usize, usize)) -> &mut [C64] {
+        let at = (o * SOURCES + s) * self.terms;
+        &mut self.data[at..at + self.terms]
+    }
 }
 
 impl Mode {

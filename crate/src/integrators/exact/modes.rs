@@ -18,7 +18,7 @@
 use super::expoly::{ExpPoly, NodeSet, Nodes, C64};
 use super::linear::{self, quadratic_roots, Linear};
 use super::mode::{
-    Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U1, V1, V2, W,
+    Kind, Mode, Response, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U1, V1, V2, W,
 };
 use crate::model::error::Error;
 use crate::model::params::Params;
@@ -266,16 +266,14 @@ impl Builder {
                     .unwrap_or(0)
             })
             .collect();
-        let zeros = || vec![ZERO; basis.len()];
-        let mut response: [[Vec<C64>; SOURCES]; OUTPUTS] =
-            std::array::from_fn(|_| std::array::from_fn(|_| zeros()));
+        let mut response = Response::zeros(basis.len());
         for (o, list) in polys.iter().enumerate() {
             for (s, p) in list {
                 for t in memo[*p].1.terms() {
                     let b = basis.iter().position(|&x| x == (t.node, t.k)).unwrap_or(0);
                     for (slot, c) in s.iter().enumerate() {
                         if *c != ZERO {
-                            response[o][slot][b] += *c * t.c;
+                            response[(o, slot)][b] += *c * t.c;
                         }
                     }
                 }
@@ -285,7 +283,7 @@ impl Builder {
             .filter(|&t| {
                 [V1, V2, W]
                     .iter()
-                    .any(|&o| response[o].iter().any(|r| r[t] != ZERO))
+                    .any(|&o| response.output(o).any(|r| r[t] != ZERO))
             })
             .flat_map(|t| [t, conj[t]])
             .fold(Vec::new(), |mut v, t| {
@@ -485,7 +483,7 @@ pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
         // No coupling: the free mode's motion, engaged or not, and left where w turns negative.
         let mut mode = free(p, omega)?;
         mode.kind = Kind::Engaged;
-        mode.response[G] = mode.response[W].clone();
+        mode.response.copy_output(W, G);
         return Ok(mode);
     }
     let f = Deflation::new(p, omega)?;

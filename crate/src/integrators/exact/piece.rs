@@ -4,7 +4,9 @@
 use nalgebra::Matrix3;
 
 use super::expoly::{cexp, integral_of_exp, C64};
-use super::mode::{Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, U1, U2, V1, V2, W};
+use super::mode::{
+    Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U1, U2, V1, V2, W,
+};
 
 /// The most bisection or Newton iterations spent on one root.
 const MAX_ROOT_ITERATIONS: u64 = 100;
@@ -24,15 +26,24 @@ pub(crate) struct Piece<'m> {
     out: [[C64; MAX_TERMS]; OUTPUTS],
 }
 
-/// The basis σᵏe^{νσ} and its derivative at one σ.
-struct Values {
-    value: [C64; MAX_TERMS],
-    slope: [C64; MAX_TERMS],
-}
-
 impl<'m> Piece<'m> {
     /// The motion from (u1, u2, v1, v2) at t₀; `omega` is the load's frequency.
     pub(crate) fn new(mode: &'m Mode, t0: f64, state: [f64; 4], omega: f64) -> Self {
+        let mut piece = Self {
+            mode,
+            z: ZERO,
+            out: [[ZERO; MAX_TERMS]; OUTPUTS],
+        };
+        piece.restart(mode, t0, state, omega);
+        piece
+    }
+
+    /// Makes this the motion in `mode` from (u1, u2, v1, v2) at t₀, in place.
+    ///
+    /// Why in place: the coefficients take `OUTPUTS × MAX_TERMS` numbers (4.6 KB), and a new
+    /// piece zeroes them all, while only the mode's own terms (a handful on the fast path) are
+    /// ever read. A period's pieces reuse one piece, and each start clears only those.
+    pub(crate) fn restart(&mut self, mode: &'m Mode, t0: f64, state: [f64; 4], omega: f64) {
         let (s, c) = crate::math::sin_cos(omega * t0);
         let z = C64::new(c, s);
         let mut q = [0.0; 4];
@@ -40,9 +51,9 @@ impl<'m> Piece<'m> {
             *qj = row.iter().zip(&state).map(|(r, x)| r * x).sum::<f64>() + (z * harm).re + cons;
         }
         let n = mode.basis.len();
-        let mut out = [[ZERO; MAX_TERMS]; OUTPUTS];
-        for (o, e) in out.iter_mut().enumerate() {
-            let r = &mode.response[o];
+        for (o, e) in self.out.iter_mut().enumerate() {
+            e[..n].fill(ZERO);
+            let r: [&[C64]; SOURCES] = std::array::from_fn(|slot| &mode.response[(o, slot)]);
             for t in 0..n {
                 let mut v = r[CONST][t];
                 for (j, qj) in q.iter().enumerate() {
@@ -55,32 +66,22 @@ impl<'m> Piece<'m> {
                 e[mode.conj[t]] += h.conj();
             }
         }
-        Self { mode, z, out }
+        (self.mode, self.z) = (mode, z);
     }
 
-    fn values(&self, sigma: f64) -> Values {
-        self.values_from(sigma, &self.mode.exps(sigma))
-    }
-
-    fn values_from(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> Values {
-        let nodes = &self.mode.nodes;
-        let mut v = Values {
-            value: [ZERO; MAX_TERMS],
-            slope: [ZERO; MAX_TERMS],
-        };
-        for (t, &(node, k)) in self.mode.basis.iter().enumerate() {
-            let e = exps[node];
-            let nu = nodes.get(node);
-            let (p, dp) = match k {
-                0 => (1.0, 0.0),
-                1 => (sigma, 1.0),
-                2 => (sigma * sigma, 2.0 * sigma),
-                _ => (sigma.powi(k as i32), k as f64 * sigma.powi(k as i32 - 1)),
+    /// The basis σᵏe^{νσ} at σ (its first `mode.basis.len()` terms).
+    pub(crate) fn basis_at(&self, sigma: f64) -> [C64; MAX_TERMS] {
+        let exps = self.mode.exps(sigma);
+        let mut b = [ZERO; MAX_TERMS];
+        for (bt, &(node, k)) in b.iter_mut().zip(&self.mode.basis) {
+            let p = match k {
+                0 => 1.0,
+                1 => sigma,
+                _ => sigma.powi(k as i32),
             };
-            v.value[t] = e * p;
-            v.slope[t] = e * (nu * p + dp);
+            *bt = exps[node] * p;
         }
-        v
+        b
     }
 
     /// Re Σ cₜ·bₜ over the mode's basis.
@@ -92,18 +93,37 @@ impl<'m> Piece<'m> {
             .fold(0.0, |acc, (c, b)| acc + (c.re * b.re - c.im * b.im))
     }
 
-    /// (u1, u2, v1, v2) at σ.
-    pub(crate) fn state(&self, sigma: f64) -> [f64; 4] {
-        let v = self.values(sigma);
-        [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], &v.value))
+    /// (u1, u2, v1, v2) where the basis is `basis` (from [`Piece::basis_at`]).
+    pub(crate) fn state_from(&self, basis: &[C64; MAX_TERMS]) -> [f64; 4] {
+        [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], basis))
+    }
+
+    /// The switching function and its slope at σ, given e^{νσ} for every node.
+    ///
+    /// Fused, not through [`Values`]: the root finders call this a hundred times a period,
+    /// and building the whole basis (two arrays of `MAX_TERMS`, zeroed first) for one
+    /// function cost more than evaluating it.
+    fn switching_at(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> (f64, f64) {
+        let nodes = &self.mode.nodes;
+        let (mut g, mut slope) = (0.0, 0.0);
+        for (c, &(node, k)) in self.out[G].iter().zip(&self.mode.basis) {
+            let (p, dp) = match k {
+                0 => (1.0, 0.0),
+                1 => (sigma, 1.0),
+                2 => (sigma * sigma, 2.0 * sigma),
+                _ => (sigma.powi(k as i32), k as f64 * sigma.powi(k as i32 - 1)),
+            };
+            let ce = *c * exps[node];
+            let cs = ce * (nodes.get(node) * p + dp);
+            g += ce.re * p;
+            slope += cs.re;
+        }
+        (g, slope)
     }
 
     /// The switching function and its slope at σ.
-    fn switching(&self, v: &Values) -> (f64, f64) {
-        (
-            self.dot(&self.out[G], &v.value),
-            self.dot(&self.out[G], &v.slope),
-        )
+    fn switching(&self, sigma: f64) -> (f64, f64) {
+        self.switching_at(sigma, &self.mode.exps(sigma))
     }
 
     /// The first σ in (0, `until`] where the switching function turns negative, or `None`.
@@ -117,7 +137,7 @@ impl<'m> Piece<'m> {
         let nodes = self.mode.nodes.len();
         let factors = self.mode.exps(h);
         let mut exps = [C64::new(1.0, 0.0); MAX_NODES];
-        let (g_0, mut slope_a) = self.switching(&self.values_from(0.0, &exps));
+        let (g_0, mut slope_a) = self.switching_at(0.0, &exps);
         // Just after a switch the function is zero to rounding, and so may read negative: a
         // crossing counts once the function has been clearly positive, or where it is clearly
         // negative. Otherwise a release, where the relative velocity leaves zero with zero
@@ -142,14 +162,14 @@ impl<'m> Piece<'m> {
             } else {
                 i as f64 * h
             };
-            let (g_b, slope_b) = self.switching(&self.values_from(b, &exps));
+            let (g_b, slope_b) = self.switching_at(b, &exps);
             if counts(g_b, armed) {
                 return Some(self.refine(a, b, g_a, g_b, work));
             }
             if slope_a < 0.0 && slope_b > 0.0 {
                 // A minimum inside: where the slope vanishes, is the function negative?
                 let low = self.slope_root(a, b, work);
-                let g_low = self.switching(&self.values(low)).0;
+                let g_low = self.switching(low).0;
                 if counts(g_low, armed || g_low.abs() > noise) {
                     return Some(self.refine(a, low, g_a, g_low, work));
                 }
@@ -175,7 +195,7 @@ impl<'m> Piece<'m> {
         }
         for _ in 0..MAX_ROOT_ITERATIONS {
             *work += 1;
-            let (g, slope) = self.switching(&self.values(x));
+            let (g, slope) = self.switching(x);
             if g < 0.0 {
                 b = x;
             } else {
@@ -208,7 +228,7 @@ impl<'m> Piece<'m> {
             if mid <= a || mid >= b {
                 break;
             }
-            if self.switching(&self.values(mid)).1 < 0.0 {
+            if self.switching(mid).1 < 0.0 {
                 a = mid;
             } else {
                 b = mid;
@@ -271,13 +291,13 @@ impl<'m> Piece<'m> {
         [v1_sin, sq[0], sq[1], sq[2]]
     }
 
-    /// ∂(u1, v1, v2)(τ)/∂(u1, v1, v2)(0): the piece's transition matrix.
-    pub(crate) fn jacobian(&self, tau: f64) -> Matrix3<f64> {
-        let v = self.values(tau);
+    /// ∂(u1, v1, v2)(τ)/∂(u1, v1, v2)(0), the piece's transition matrix, where the basis is
+    /// `basis` (from [`Piece::basis_at`] at τ).
+    pub(crate) fn jacobian_from(&self, basis: &[C64; MAX_TERMS]) -> Matrix3<f64> {
         let mut j = Matrix3::zeros();
         for (r, o) in [U1, V1, V2].into_iter().enumerate() {
             for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
-                let h = self.dot(&self.mode.response[o][slot], &v.value);
+                let h = self.dot(&self.mode.response[(o, slot)], basis);
                 if h == 0.0 {
                     continue;
                 }
@@ -301,7 +321,7 @@ fn power_integral(k: usize, z: C64, tau: f64, exp_tau: C64) -> C64 {
             return integral_of_exp(z, tau);
         }
         // (e^{zτ} − 1)/z, the division written as a product with conj(z)/|z|².
-        return (exp_tau - 1.0) * (z.conj() / n);
+        return (exp_tau - 1.0) * (z.conj() * n.recip());
     }
     if (z * tau).norm() >= 2.0 * k as f64 + 2.0 {
         let mut i = (exp_tau - 1.0) / z;
@@ -350,7 +370,43 @@ mod tests {
     use crate::known::paper;
     use crate::model::params::Params;
 
+    /// The basis σᵏe^{νσ} and its derivative at one σ.
+    struct Values {
+        value: [C64; MAX_TERMS],
+        slope: [C64; MAX_TERMS],
+    }
+
     impl Piece<'_> {
+        fn values(&self, sigma: f64) -> Values {
+            self.values_from(sigma, &self.mode.exps(sigma))
+        }
+
+        fn values_from(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> Values {
+            let nodes = &self.mode.nodes;
+            let mut v = Values {
+                value: [ZERO; MAX_TERMS],
+                slope: [ZERO; MAX_TERMS],
+            };
+            for (t, &(node, k)) in self.mode.basis.iter().enumerate() {
+                let e = exps[node];
+                let nu = nodes.get(node);
+                let (p, dp) = match k {
+                    0 => (1.0, 0.0),
+                    1 => (sigma, 1.0),
+                    2 => (sigma * sigma, 2.0 * sigma),
+                    _ => (sigma.powi(k as i32), k as f64 * sigma.powi(k as i32 - 1)),
+                };
+                v.value[t] = e * p;
+                v.slope[t] = e * (nu * p + dp);
+            }
+            v
+        }
+
+        /// (u1, u2, v1, v2) at σ.
+        fn state(&self, sigma: f64) -> [f64; 4] {
+            self.state_from(&self.basis_at(sigma))
+        }
+
         /// d/dσ of (u1, u2, v1, v2) at σ, from the basis' exact derivative.
         fn rates(&self, sigma: f64) -> [f64; 4] {
             let v = self.values(sigma);
@@ -473,8 +529,7 @@ mod tests {
                                 fast.kind
                             );
                         }
-                        let (ga, gb) =
-                            (a.switching(&a.values(sigma)), b.switching(&b.values(sigma)));
+                        let (ga, gb) = (a.switching(sigma), b.switching(sigma));
                         assert!((ga.0 - gb.0).abs() <= 1e-12 * (1.0 + gb.0.abs()));
                         let (ia, ib) = (a.integrals(sigma, omega), b.integrals(sigma, omega));
                         for i in 0..4 {
