@@ -49,6 +49,7 @@ export const GROUPS = [
 /** Choices that are not numbers, with their defaults; they live in the URL hash too. */
 export const FLAGS = {
   model: 'penalty', // 'penalty' | 'clutch' | 'both'
+  method: 'newmark', // the integrator of the read-outs and histories: 'newmark' | 'exact' | 'both' (runs.js)
   dtAuto: true,
   sameH: true,
   window: 'all', // 'all' or a number of last periods
@@ -77,6 +78,12 @@ export const AUTO_HISTORY_STEPS = 60_000;
  * the last period of a long run is well under it, and it bounds what one edit or link costs.
  */
 export const MAX_HISTORY_SAMPLES = 200_000;
+
+/**
+ * The most samples an exact time history is drawn from: each costs an evaluation of the exact
+ * motion (about 4 µs in WebAssembly), so 3000 take some 12 ms.
+ */
+export const EXACT_HISTORY_SAMPLES = 3000;
 
 /** The history windows the page offers (the select's values): the whole run or the last N periods. */
 export const WINDOWS = ['all', '5', '2', '1'];

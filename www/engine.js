@@ -8,8 +8,9 @@
  * borrow flag of the `Simulator` stays set, and every later call would throw — so the adapter
  * drops that `Simulator` and makes a new one; the caller then runs the accepted state again.
  */
-import { AUTO_HISTORY_STEPS, MAX_HISTORY_SAMPLES, control } from './defs.js';
+import { AUTO_HISTORY_STEPS, EXACT_HISTORY_SAMPLES, MAX_HISTORY_SAMPLES, control } from './defs.js';
 import { defaultState, paramsOf, settingsOf } from './state.js';
+import { comparisonOf, curveRuns, curvesApart, usesExact } from './runs.js';
 
 /** Whether `e` is a trap of the WebAssembly instance rather than an error the engine returned. */
 export const isTrap = (e) => typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
@@ -31,10 +32,15 @@ export function historyPeriods(s, chars) {
  * Samples of a history of `periods` periods drawn `width` device pixels wide: two per pixel of
  * the window shown, however few periods it shows, within [500, MAX_HISTORY_SAMPLES]. A window
  * under one period cannot be asked for (state.js refuses it), and is read as one here too.
+ *
+ * Newmark's history costs its steps and its samples are a stride of them; the exact motion
+ * costs each sample (a few µs), so where a run is exact (`exact`) the history has one sample
+ * per pixel (it has no step to alias) and at most EXACT_HISTORY_SAMPLES.
  */
-export function historySamples(s, periods, width) {
+export function historySamples(s, periods, width, exact = false) {
   const shown = s.window === 'all' ? periods : Math.min(periods, Math.max(1, Number(s.window) || 1));
-  return Math.min(MAX_HISTORY_SAMPLES, Math.max(500, Math.ceil((2 * Math.max(1, width) * periods) / shown)));
+  const [perPixel, most] = exact ? [1, EXACT_HISTORY_SAMPLES] : [2, MAX_HISTORY_SAMPLES];
+  return Math.min(most, Math.max(500, Math.ceil((perPixel * Math.max(1, width) * periods) / shown)));
 }
 
 export class Engine {
@@ -47,6 +53,14 @@ export class Engine {
     this.onTrap = onTrap;
     this.traps = 0;
     this.sim = new wasm.Simulator();
+    /**
+     * The Simulator the curves are drawn with when they are not the main run's (runs.js,
+     * `curvesApart`): the exact curves beside Newmark's read-outs. Its marker and legend names
+     * must be the curves' own, and `draw_curve` takes both from the Simulator that draws.
+     */
+    this.curveSim = null;
+    this.curve = null; // { sim, chars } of the state keyed by curveKey
+    this.curveKey = null;
     /** The page's default state, read from the engine: the paper's values live there only. */
     this.defaults = defaultState(this.sim.params(), this.sim.settings(), this.sim.omega());
   }
@@ -78,15 +92,19 @@ export class Engine {
     }
   }
 
-  /** A new Simulator in place of one a trap may have left inconsistent. */
+  /** A new Simulator in place of one a trap may have left inconsistent (the curves' one too). */
   recreate(e) {
-    const old = this.sim;
+    const old = [this.sim, this.curveSim];
     this.sim = new this.wasm.Simulator();
+    this.curveSim = null; // made again when the curves are next drawn
+    this.curveKey = null;
     this.traps++;
-    try {
-      old.free();
-    } catch {
-      // Its borrow flag may still be set by the trap; the memory is then simply not reused.
+    for (const sim of old) {
+      try {
+        sim?.free();
+      } catch {
+        // Its borrow flag may still be set by the trap; the memory is then simply not reused.
+      }
     }
     this.onTrap?.(this.messageOf(e));
   }
@@ -97,24 +115,50 @@ export class Engine {
       sim.set_params(paramsOf(s));
       sim.set_settings(settingsOf(s));
       sim.set_omega(s.omega);
-      sim.set_overlay(s.model === 'both');
+      sim.set_comparison(comparisonOf(s));
     });
   }
 
   /**
    * Pushes a state and runs it: characteristics at ω, then the history drawn `width` device
-   * pixels wide. Returns { summary, chars, overlayChars, periods }; throws the engine's Error
-   * on refusal (the simulator then holds no results: run the state in effect again).
+   * pixels wide. Returns { summary, chars, overlayChars, exact, exactError, periods }: `exact`
+   * the exact method's characteristics at the same state (the main run's own when it is
+   * exact), for Newmark's error; should the exact method fail where Newmark did not,
+   * `exactError` says why and the state stands. Throws the engine's Error on refusal (the
+   * simulator then holds no results: run the state in effect again).
    */
   run(s, width) {
     this.push(s);
     return this.call((sim) => {
       const chars = sim.characteristics();
+      const overlayChars = sim.overlay_characteristics();
+      let exact = chars;
+      let exactError = null;
+      if (s.method !== 'exact') {
+        try {
+          exact = this.exactOf(s, sim, overlayChars);
+        } catch (e) {
+          if (isTrap(e)) throw e;
+          [exact, exactError] = [null, this.messageOf(e)];
+        }
+      }
       const periods = historyPeriods(s, chars);
       const period = (2 * Math.PI) / s.omega;
-      const summary = sim.run_history(periods * period, historySamples(s, periods, width));
-      return { summary, chars, overlayChars: sim.overlay_characteristics(), periods };
+      const summary = sim.run_history(periods * period, historySamples(s, periods, width, usesExact(s)));
+      return { summary, chars, overlayChars, exact, exactError, periods };
     });
+  }
+
+  /**
+   * The exact characteristics of Newmark's run at state `s`, the cheapest way: the overlay's
+   * when the methods are compared; the engine's `exact_characteristics` with the automatic
+   * step; with a manual dt, which that call would hand on to the exact method (it would bracket
+   * its switches on the dt grid, up to a hundred times slower), the curves' own exact run.
+   */
+  exactOf(s, sim, overlayChars) {
+    if (comparisonOf(s) === 'method') return overlayChars;
+    if (settingsOf(s).dt === null) return sim.exact_characteristics();
+    return this.curvesRun(s).chars;
   }
 
   /** Validates a candidate's inputs without running it: null, or the engine's reason. */
@@ -135,11 +179,16 @@ export class Engine {
   refusalOf(e, s) {
     if (e?.name !== 'StepBudget') return this.messageOf(e);
     const steps = (x) => Math.round(x).toLocaleString('en');
+    const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
+    if (s.method === 'exact') {
+      // The exact method has no time step: its budget counts evaluations of the exact motion.
+      return `this needs about ${steps(e.needed)} evaluations of the exact motion, over the page's budget of ${steps(e.budget)}: more friction (larger h₁, h₂) settles the motion in fewer periods${periods}`;
+    }
     const advice = s.dtAuto
       ? 'the automatic time step stays under the chatter bound 2/(λ(1 + 1/μ) + h₁ + h₂/μ), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'
       : 'a larger time step needs fewer';
-    const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
-    return `this needs about ${steps(e.needed)} integration steps, over the page's budget of ${steps(e.budget)}: ${advice}${periods}`;
+    const exact = ' — or choose the exact integrator, which takes no time steps and has no such bound';
+    return `this needs about ${steps(e.needed)} integration steps, over the page's budget of ${steps(e.budget)}: ${advice}${periods}${exact}`;
   }
 
   /** The engine's settings in effect, e.g. to learn which fields (methods) it knows. */
@@ -155,15 +204,56 @@ export class Engine {
     return this.call((sim) => sim.draw_phase(canvas));
   }
 
-  drawCurve(canvas, kind, omegas, values, overlay, log) {
-    return this.call((sim) => sim.draw_curve(canvas, kind, omegas, values, overlay, log));
-  }
-
   historySeries() {
     return this.call((sim) => sim.history_series());
   }
 
   overlaySeries() {
     return this.call((sim) => sim.overlay_series());
+  }
+
+  /**
+   * Draws the curves of state `s` on `canvases` ({ kind: canvas }) from `curves` (the pool's
+   * result, or null for empty charts), by the Simulator of the curves' runs: the main one, or
+   * one of their own set to the same state (its characteristics give the marker). Should the
+   * engine refuse that one, the main Simulator draws: the curves stay right, only their marker
+   * is the main run's.
+   */
+  drawCurves(s, canvases, curves, log) {
+    const empty = new Float64Array(0);
+    this.call((main) => {
+      let sim = main;
+      if (curvesApart(s)) {
+        try {
+          sim = this.curvesRun(s).sim;
+        } catch (e) {
+          if (isTrap(e)) throw e;
+        }
+      }
+      for (const [kind, canvas] of Object.entries(canvases)) {
+        sim.draw_curve(canvas, kind, curves ? curves.omegas : empty, curves ? curves.primary[kind] : empty, curves?.overlay ? curves.overlay[kind] : empty, log);
+      }
+    });
+  }
+
+  /**
+   * The curves' own Simulator set to state `s` and its characteristics, computed once per
+   * state: { sim, chars }. Throws the engine's refusal.
+   */
+  curvesRun(s) {
+    const [primary, overlay] = curveRuns(s);
+    const settings = settingsOf(s, { run: primary });
+    const key = JSON.stringify([paramsOf(s), settings, s.omega, Boolean(overlay)]);
+    if (this.curveKey === key) return this.curve;
+    this.curveKey = null; // set again once the run succeeds
+    this.curveSim ??= new this.wasm.Simulator();
+    const sim = this.curveSim;
+    sim.set_params(paramsOf(s));
+    sim.set_settings(settings);
+    sim.set_omega(s.omega);
+    sim.set_comparison(overlay ? 'model' : 'none');
+    this.curve = { sim, chars: sim.characteristics() };
+    this.curveKey = key;
+    return this.curve;
   }
 }

@@ -14,7 +14,9 @@
  * du₁/dt − du₂/dt; u₂ when not named), the one the text asks to watch.
  *
  * `exact` is the sentence an experiment adds once the engine offers the exact, step-free
- * integrator (its settings then have a `method` field): the experiment stays true without it.
+ * integrator (its settings then have a `method` field), and `exactState` what it then changes
+ * besides: the experiment stays true without them. `needs: 'exact'` marks an experiment that
+ * only that integrator can show (it is not offered without it).
  */
 
 export const EXPERIMENTS = [
@@ -58,7 +60,20 @@ export const EXPERIMENTS = [
       'Here λ = 1000 puts dt = 0.02 fifteen times over it: the coupling switches on and off from step to step (the green shading flickers, du₁/dt − du₂/dt jumps), the energy balance fails and the steady state takes dozens of periods.',
       'The warning’s button returns to the automatic step, which stays under the bound.',
     ],
-    exact: 'Choose the exact integrator to see the true motion: it takes no time steps, so it needs no bound and shows no chatter at any λ.',
+    exactState: { method: 'both' },
+    exact: 'The orange lines are the true motion, from the exact integrator, which takes no time steps and so needs no bound and never chatters: the flicker is Newmark’s, not the model’s, and “Newmark’s error” says how far off its numbers are.',
+  },
+  {
+    id: 'stiff',
+    title: 'A very stiff coupling, λ = 10⁶',
+    needs: 'exact',
+    state: { omega: 1, mu: 0.1, lambda: 1e6, method: 'exact', model: 'both', window: '2' },
+    show: 'w',
+    text: [
+      'The stiffer the coupling λ, the closer the penalty model comes to a rigid push, but Newmark’s method must keep its time step under the chatter bound, so at λ = 10⁶ and a light mass 2 (μ = 0.1) it would need some 70 million steps, and the page refuses it (choose Newmark under Integrator to see the message).',
+      'The exact integrator takes no time steps: λ = 10⁶ costs it no more evaluations than λ = 100 (the count under “periods”).',
+      'The penalty model (blue) now lies on the ideal clutch of λ → ∞ (orange), and while mass 1 pushes, du₁/dt − du₂/dt stays at zero.',
+    ],
   },
   {
     id: 'clutch',
@@ -86,9 +101,17 @@ export function experiment(id) {
   return EXPERIMENTS.find((e) => e.id === id);
 }
 
-/** The state an experiment sets: the page's defaults with its changes. */
-export function experimentState(exp, defaults) {
-  return { ...defaults, ...exp.state };
+/**
+ * The state an experiment sets: the page's defaults with its changes, and those it makes when
+ * the engine has the exact integrator (`caps`, from `capabilities`).
+ */
+export function experimentState(exp, defaults, caps = {}) {
+  return { ...defaults, ...exp.state, ...(caps.exact ? exp.exactState : {}) };
+}
+
+/** The experiments an engine with `caps` can show. */
+export function available(caps = {}) {
+  return EXPERIMENTS.filter((e) => !e.needs || caps[e.needs]);
 }
 
 /**

@@ -2,7 +2,7 @@
  * The guided experiments' panel (#guide): one button per experiment of experiments.js, and the
  * chosen one's text in a polite live region, so a screen reader reads what to watch.
  */
-import { EXPERIMENTS, experiment, experimentState, experimentText, capabilities } from './experiments.js';
+import { available, experiment, experimentState, experimentText, capabilities } from './experiments.js';
 import { el } from './controls.js';
 
 /**
@@ -14,7 +14,7 @@ export function wireGuide({ defaults, applyState, settings }) {
   const list = document.getElementById('guide-list');
   const text = document.getElementById('guide-text');
   const caps = capabilities(settings);
-  const buttons = EXPERIMENTS.map((exp) => {
+  const buttons = available(caps).map((exp) => {
     const b = el('button', { type: 'button', id: `exp-${exp.id}`, class: 'experiment', 'aria-pressed': 'false', text: exp.title });
     b.addEventListener('click', () => choose(exp.id));
     return b;
@@ -23,8 +23,9 @@ export function wireGuide({ defaults, applyState, settings }) {
 
   function choose(id) {
     const exp = experiment(id);
-    if (!exp) return;
-    const err = applyState(experimentState(exp, defaults), Object.keys(exp.state).concat('mu'));
+    if (!exp || !available(caps).includes(exp)) return;
+    const next = experimentState(exp, defaults, caps);
+    const err = applyState(next, Object.keys(next).filter((k) => next[k] !== defaults[k]).concat('mu'));
     for (const b of buttons) b.setAttribute('aria-pressed', String(b.id === `exp-${id}` && !err));
     text.replaceChildren(el('strong', { text: `${exp.title}. ` }), err ? `It could not be set: ${err}` : experimentText(exp, caps));
     text.hidden = false;

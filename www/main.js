@@ -23,7 +23,8 @@ import { Schematic } from './schematic.js';
 import { HistoryCursors } from './cursors.js';
 import { addPngButtons } from './export.js';
 import { fit, wireAnimation, wireExports, wireShare, watchPixelRatio, HashWriter } from './wiring.js';
-import { showReadouts, showWarnings, showLinkNotice, modelNames, fmt, SweepStatus } from './readouts.js';
+import { showReadouts, showWarnings, showLinkNotice, showMethod, fmt, SweepStatus } from './readouts.js';
+import { curveRuns, historyRuns, namesOf, oneComparison } from './runs.js';
 import { Presentation } from './presentation.js';
 import { wireGuide } from './guide.js';
 
@@ -67,12 +68,13 @@ export async function start() {
   });
   const defaults = engine.defaults;
   let state = { ...defaults };
-  let result = null; // { summary, chars, overlayChars, periods }
+  let result = null; // { summary, chars, overlayChars, exact, exactError, periods }
   let curves = null;
   let sweepError = null; // the latest failure of the curves, shown with the warnings
   let refusal = null; // the latest refused preset or fix, shown with the warnings
   let poolNotice = null; // why the curves are computed on the page, if they are
   let trapNotice = null; // the latest trap of the engine, shown with the warnings
+  let overlayNote = null; // what choosing one overlay did to the other (runs.js), until the next edit
   let drawFailure = null; // { attempts, text, hold } while drawing fails; hold: no frame of its own
   let sliding = false; // the edit being handled is a range slider's input (a drag)
   // What the next frame redraws. The time histories and read-outs come first; the phase
@@ -126,6 +128,7 @@ export async function start() {
     state = next.periods === r.periods ? next : { ...next, periods: r.periods };
     result = r;
     trapNotice = null; // the restarted engine has run a state of its own since
+    overlayNote = null; // said once, for the edit that made it
     redrawAll();
     dirty.hash = true;
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
@@ -193,7 +196,13 @@ export async function start() {
   logX.addEventListener('change', () => applyState({ ...state, log: logX.checked }, ['log']));
   periodsAuto.addEventListener('change', () => applyState({ ...state, periodsAuto: periodsAuto.checked }, ['periods']));
   rule.addEventListener('change', () => applyState({ ...state, rule: rule.value }, ['rule']));
-  $('param-model').addEventListener('change', (e) => applyState({ ...state, model: e.target.value }, ['model']));
+  // One overlay at a time: "both" in one select ends the other's (runs.js), and says so.
+  const overlayChoice = (field) => (e) => {
+    const { state: next, note } = oneComparison({ ...state, [field]: e.target.value }, state);
+    if (!applyState(next, [field])) overlayNote = note;
+  };
+  $('param-model').addEventListener('change', overlayChoice('model'));
+  $('param-method').addEventListener('change', overlayChoice('method'));
   $('param-window').addEventListener('change', (e) => applyState({ ...state, window: e.target.value }, ['window']));
 
   /** Applies a whole new state (presets, fixes, flags); shows a refusal in the warnings. */
@@ -218,25 +227,34 @@ export async function start() {
     periodsAuto.checked = state.periodsAuto;
     rule.value = state.rule;
     $('param-model').value = state.model;
+    $('param-method').value = state.method;
     $('param-window').value = String(state.window);
     refreshPanel();
   }
 
-  /** Enables what applies: the dt field only with a manual step, the rule only for penalty. */
+  /**
+   * Enables what applies: the time step and the switching rule only where Newmark's method
+   * runs (the exact one has neither), the dt field only with a manual step, the rule only for
+   * the penalty model.
+   */
   function refreshPanel() {
     periodsAuto.checked = state.periodsAuto; // typing N turns it off
-    panel.enable('dt', !state.dtAuto);
-    if (state.dtAuto && result) panel.show('dt', result.summary.dt);
+    const stepped = state.method !== 'exact';
+    panel.enable('dt', stepped && !state.dtAuto);
+    dtAuto.disabled = !stepped;
+    if (state.dtAuto && stepped && result) panel.show('dt', result.summary.dt);
     if (state.periodsAuto) panel.show('periods', state.periods);
-    rule.disabled = state.model === 'clutch';
+    rule.disabled = state.model === 'clutch' || !stepped;
     // The ideal clutch is the λ → ∞ limit: λ means nothing to it.
     panel.enable('lambda', state.model !== 'clutch');
-    const names = modelNames(state);
+    const legends = { history: namesOf(historyRuns(state)), curves: namesOf(curveRuns(state)) };
     for (const legend of document.querySelectorAll('[data-overlay-legend]')) {
-      legend.hidden = state.model !== 'both';
+      const names = legends[legend.dataset.overlayLegend];
+      legend.hidden = !names[1];
       legend.querySelector('[data-name="primary"]').textContent = names[0];
-      legend.querySelector('[data-name="overlay"]').textContent = names[1];
+      legend.querySelector('[data-name="overlay"]').textContent = names[1] ?? '';
     }
+    showMethod($('curves-method'), state);
   }
 
   // Presets: the paper's parameters keep the page's other choices; the figures set ω too.
@@ -284,8 +302,8 @@ export async function start() {
   });
   function startCurves() {
     sweepError = null;
-    const settings = [settingsOf(state, { mainThread: false })];
-    if (state.model === 'both') settings.push({ ...settings[0], model: 'clutch' });
+    const runs = curveRuns(state).filter(Boolean);
+    const settings = runs.map((run) => settingsOf(state, { mainThread: false, run }));
     curvesRunner.start({
       params: paramsOf(state),
       settings,
@@ -295,7 +313,7 @@ export async function start() {
       log: state.log,
       coarse: COARSE_POINTS,
       // What the curves are of, for their CSV: the state may have moved on when it is saved.
-      label: { hash: encodeHash(state), names: modelNames(state) },
+      label: { hash: encodeHash(state), names: namesOf(runs) },
     }, { patient: sliding });
   }
 
@@ -410,7 +428,9 @@ export async function start() {
         performance.measure(REDRAW_MEASURE, { start: editWork.start, duration: editWork.ms + (performance.now() - frameStart) });
         editWork = null;
       }
-      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods${how} of T = 2π/ω = ${fmt(period)}, time step ${fmt(h.dt)}, ${h.samples} samples shown`;
+      // The exact motion has no time step: its samples are evaluations at evenly spaced t.
+      const step = state.method === 'exact' ? 'exact motion, no time step' : `time step ${fmt(h.dt)}`;
+      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods${how} of T = 2π/ω = ${fmt(period)}, ${step}, ${h.samples} samples shown`;
     }
     if (dirty.readouts && result) {
       dirty.readouts = false;
@@ -437,16 +457,13 @@ export async function start() {
       // The marker's values, the ω, the axis and the sweep: the curves change only with these.
       const c = result.chars;
       const o = result.overlayChars;
-      const key = JSON.stringify([state.omega, state.log, state.model, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta]);
+      const key = JSON.stringify([state.omega, state.log, state.model, state.method, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta]);
       const size = Object.values(CURVE_IDS).map((id) => `${$(id).width}x${$(id).height}`).join();
       if (key !== curvesKey?.key || curves !== curvesKey?.curves || size !== curvesKey?.size) {
         curvesKey = null; // set again only once all four are drawn
         $('export-sweep-csv').disabled = !curves;
-        const empty = new Float64Array(0);
-        const cv = curves;
-        for (const [kind, id] of Object.entries(CURVE_IDS)) {
-          engine.drawCurve($(id), kind, cv ? cv.omegas : empty, cv ? cv.primary[kind] : empty, cv?.overlay ? cv.overlay[kind] : empty, cv ? cv.log : state.log);
-        }
+        const canvases = Object.fromEntries(Object.entries(CURVE_IDS).map(([kind, id]) => [kind, $(id)]));
+        engine.drawCurves(state, canvases, curves, curves ? curves.log : state.log);
         curvesKey = { key, curves, size };
         drew = true;
       }
@@ -465,7 +482,7 @@ export async function start() {
 
   function warn() {
     const problems = [trapNotice, drawFailure && drawFailure.text].filter(Boolean);
-    showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, problems, fixes });
+    showWarnings($('warnings'), { result, state, curves, sweepError, refusal, poolNotice, problems, notes: [overlayNote].filter(Boolean), fixes });
   }
 
   /**

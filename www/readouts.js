@@ -5,6 +5,7 @@
  */
 import { el } from './controls.js';
 import { MAIN_THREAD_STEPS } from './defs.js';
+import { ERROR_FIELDS, curveRuns, historyRuns, namesOf, relativeErrors } from './runs.js';
 
 /** A number's text with typographic minus signs (the exponent's too: "−1.2e−10"). */
 const minus = (text) => text.replaceAll('-', '−');
@@ -21,37 +22,74 @@ export function fmt(x) {
 /** A number to four significant digits without trailing zeros, as a control shows it. */
 const short = (x) => minus(String(Number(x.toPrecision(4))));
 
-/** Legend names of the primary and the overlaid model, as the charts use them. */
-export function modelNames(state) {
-  const penalty = 'penalty model (paper)';
-  const clutch = 'ideal clutch (λ → ∞)';
-  return state.model === 'clutch' ? [clutch, penalty] : [penalty, clutch];
-}
-
 function put(id, value, text = fmt(value)) {
   const node = document.getElementById(id);
   node.dataset.value = String(value);
   node.textContent = text;
 }
 
-/** Fills the read-outs from `result` = { summary, chars, overlayChars }. */
+/** A relative error's text: two significant digits, as an exponent. */
+const errText = (e) => (Number.isFinite(e) ? minus(e.toExponential(1)) : fmt(e));
+
+/**
+ * Fills the read-outs from `result` = { summary, chars, overlayChars, exact, exactError }. The
+ * main run's method decides what the time step read-outs say: the exact method has none.
+ */
 export function showReadouts(result, state) {
   const c = result.chars;
+  const stepped = state.method !== 'exact';
   put('out-mean-v2', c.mean_v2);
   put('out-a-n', c.a_n);
   put('out-a-v', c.a_v);
   put('out-eta', c.eta);
   put('out-periods', c.periods, `${c.periods}${c.converged ? '' : ' (not steady)'}`);
+  put('out-steps', c.steps, `${c.steps.toLocaleString('en')} ${stepped ? 'steps' : 'evaluations'}`);
   put('out-energy-residual', c.energy_residual, minus(c.energy_residual.toExponential(1)));
-  put('out-dt', c.dt);
-  put('out-chatter-bound', c.chatter_bound);
+  put('out-dt', c.dt, stepped ? fmt(c.dt) : 'dt-free');
+  put('out-chatter-bound', c.chatter_bound, stepped ? fmt(c.chatter_bound) : 'none (exact method)');
+  showError(result, stepped);
   const o = result.overlayChars;
   const line = document.getElementById('out-overlay');
   line.hidden = !o;
   if (o) {
-    const [, name] = modelNames(state);
-    line.textContent = `${name} at the same ω: mean du₂/dt = ${fmt(o.mean_v2)}, A_n = ${fmt(o.a_n)}, A_v = ${fmt(o.a_v)}, η = ${fmt(o.eta)}, ${o.periods} periods to steady state.`;
+    const [, name] = namesOf(historyRuns(state));
+    line.textContent = `Drawn on top in orange, ${name}, at the same ω: mean du₂/dt = ${fmt(o.mean_v2)}, A_n = ${fmt(o.a_n)}, A_v = ${fmt(o.a_v)}, η = ${fmt(o.eta)}, ${o.periods} periods to steady state.`;
   }
+}
+
+/**
+ * Newmark's relative error against the exact method at the current state (#box-newmark-error),
+ * shown while Newmark's method gives the read-outs: the worst of v̄₂, A_v and η, and each.
+ */
+function showError(result, stepped) {
+  const box = document.getElementById('box-newmark-error');
+  box.hidden = !stepped;
+  if (!stepped) return;
+  const note = document.getElementById('out-err-note');
+  if (!result.exact) {
+    put('out-newmark-error', NaN, 'unavailable');
+    for (const [f] of ERROR_FIELDS) put(`out-err-${f.replace('_', '-')}`, NaN, '–');
+    note.textContent = ` (the exact method: ${result.exactError})`;
+    return;
+  }
+  const e = relativeErrors(result.chars, result.exact);
+  put('out-newmark-error', e.worst, errText(e.worst));
+  for (const [f] of ERROR_FIELDS) put(`out-err-${f.replace('_', '-')}`, e[f], errText(e[f]));
+  note.textContent = '';
+}
+
+/**
+ * What the curves are computed with, in their heading (#curves-method): the exact method, or
+ * with the integrator's "both" Newmark's under it. `data-methods` names them for scripts.
+ */
+export function showMethod(node, state) {
+  const runs = curveRuns(state).filter(Boolean);
+  const methods = [...new Set(runs.map((r) => r.method))];
+  node.dataset.methods = methods.join(' ');
+  node.textContent =
+    methods.length > 1
+      ? 'computed with Newmark’s method (the paper’s) and, drawn on top, the exact integrator'
+      : 'computed with the exact, dt-free integrator';
 }
 
 /** The largest η at the current ω and on the curves (NaN, where A_v = 0, is passed over). */
@@ -72,7 +110,7 @@ function unsteady(r) {
  * Rebuilds the warnings region. Each warning says what is wrong, why it matters, and offers
  * the fix as a button (`fix-dt-auto`, `fix-more-periods`, `fix-f2-load`).
  */
-export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, problems = [], fixes }) {
+export function showWarnings(container, { result, state, curves, sweepError, refusal, poolNotice, problems = [], notes = [], fixes }) {
   const items = [];
   const c = result.chars;
   const button = (id, text, action) => el('button', { type: 'button', id, class: 'fix', text, onclick: action });
@@ -92,9 +130,11 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
     const computed = notSteady.length ? Math.max(...notSteady.map((x) => x.periods)) : 0;
     const byBudget = notSteady.length > 0 && computed < state['max-periods'];
     if (byBudget) {
+      // The exact method's budget counts evaluations of the exact motion, not time steps.
+      const spent = state.method === 'exact' ? `${MAIN_THREAD_STEPS.toLocaleString('en')} evaluations of the exact motion: ${computed} periods` : `${MAIN_THREAD_STEPS.toLocaleString('en')} steps: ${computed} periods at this time step`;
       parts.push(
         `At ω = ${fmt(state.omega)} the motion did not settle into a steady period within the page's step budget ` +
-          `(${MAIN_THREAD_STEPS.toLocaleString('en')} steps: ${computed} periods at this time step), so the values shown are those of the last period computed. ` +
+          `(${spent}), so the values shown are those of the last period computed. ` +
           'Light damping (small h₁, h₂) makes the motion settle slowly; without any it never does.',
       );
     } else if (notSteady.length) {
@@ -121,6 +161,7 @@ export function showWarnings(container, { result, state, curves, sweepError, ref
   if (refusal) items.push([refusal]);
   if (poolNotice) items.push([poolNotice]);
   for (const problem of problems) items.push([problem]);
+  for (const note of notes) items.push([note, null, 'ℹ']);
   // The region is aria-live: rebuilding it with the same words on every slider step would
   // make a screen reader repeat them, so it changes only when the words (buttons' too) do.
   const key = items.map(([text, fix]) => `${text} ${fix?.textContent ?? ''}`).join('\n');

@@ -6,6 +6,7 @@
  * never reaches it, which is what keeps bad input from taking effect.
  */
 import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS } from './defs.js';
+import { METHODS, mainRun } from './runs.js';
 
 /** The default state: the engine's parameters and settings, ω = 0.1, and the page's own. */
 export function defaultState(engineParams, engineSettings, engineOmega) {
@@ -36,14 +37,17 @@ export function paramsOf(s) {
 }
 
 /**
- * The engine's Settings object for a state. The main thread gets a smaller step budget than
- * the workers, so a request that would freeze the page is refused with the engine's message.
+ * The engine's Settings object for a state's `run` (its model and method; the main run's by
+ * default). The main thread gets a smaller step budget than the workers, so a request that
+ * would freeze the page is refused with the engine's message.
  */
-export function settingsOf(s, { mainThread = true } = {}) {
+export function settingsOf(s, { mainThread = true, run = mainRun(s) } = {}) {
   const out = {
-    model: s.model === 'clutch' ? 'clutch' : 'penalty',
+    ...run,
     switch_rule: s.rule,
-    dt: s.dtAuto ? null : s.dt,
+    // The exact method takes no time step: given one, it would only bracket the switches on
+    // that grid, at a cost of up to a hundred times its own (and round-off's worth apart).
+    dt: s.dtAuto || run.method === 'exact' ? null : s.dt,
     periods: null,
     max_periods: s['max-periods'],
   };
@@ -56,6 +60,7 @@ export function encodeHash(s) {
   const q = new URLSearchParams();
   for (const c of CONTROLS) q.set(c.name, String(s[c.name]));
   q.set('model', s.model);
+  q.set('method', s.method);
   q.set('dt-auto', s.dtAuto ? '1' : '0');
   q.set('same-h', s.sameH ? '1' : '0');
   q.set('periods-auto', s.periodsAuto ? '1' : '0');
@@ -72,7 +77,7 @@ export function encodeHash(s) {
 export const MAX_HASH_LENGTH = 4000;
 
 /** Link keys besides the controls' names. */
-const FLAG_FIELDS = ['model', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto'];
+const FLAG_FIELDS = ['model', 'method', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto'];
 
 /**
  * Reads a hash into { values, texts, bad }: `values` holds each well-formed field, `bad` lists
@@ -122,6 +127,7 @@ export function decodeHash(hash) {
     texts[c.name] = raw;
   }
   choice('model', 'model', ['penalty', 'clutch', 'both']);
+  choice('method', 'method', METHODS);
   choice('rule', 'rule', ['located', 'stepstart']);
   bool('dt-auto', 'dtAuto');
   bool('same-h', 'sameH');
@@ -145,7 +151,7 @@ export function decodeHash(hash) {
 const PARTS_TIME = 1500;
 
 /** The page's flags that a link may hold, besides the controls' values. */
-const FLAG_KEYS = ['model', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
+const FLAG_KEYS = ['model', 'method', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
 
 /** Two frictions that differ cannot be "the same friction". */
 const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
@@ -159,6 +165,11 @@ export function linkState(hash, defaults, check) {
   const { values, texts, bad } = decodeHash(hash);
   let next = { ...defaults };
   for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
+  // One overlay at a time (runs.js): a link asking for both keeps the models'.
+  if (next.model === 'both' && next.method === 'both') {
+    next.method = defaults.method;
+    bad.push({ name: 'method', raw: 'both', reason: 'one overlay at a time: the link also overlays the two models, which is kept' });
+  }
   for (const c of CONTROLS) {
     if (!(c.name in values)) continue;
     const cand = { ...next, [c.name]: values[c.name] };

@@ -5,7 +5,7 @@
  */
 import { download, historyCsv, sweepCsv } from './export.js';
 import { encodeHash } from './state.js';
-import { modelNames } from './readouts.js';
+import { comparisonOf, historyRuns, namesOf } from './runs.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -80,13 +80,18 @@ export function wireAnimation(schematic) {
 export function wireExports({ sim, getState, getCurves, getSummary }) {
   const stamp = () => `state ${encodeHash(getState())}`;
   $('export-history-csv').addEventListener('click', () => {
-    const names = modelNames(getState());
+    const state = getState();
+    const names = namesOf(historyRuns(state));
+    // The overlay's columns are named after what differs: the model, or the method.
+    const suffix = comparisonOf(state) === 'method' ? (state.method === 'exact' ? 'newmark' : 'exact') : 'clutch';
     const { samples, stride, dt } = getSummary();
+    const sampling = state.method === 'exact' ? 'evenly spaced evaluations of the exact motion (no time step)' : `one every ${stride} time step(s) of dt = ${dt}`;
     const text = historyCsv(sim.historySeries(), sim.overlaySeries(), {
+      overlayName: suffix,
       header: [
-        `vibromotor time history, model: ${names[0]}${getState().model === 'both' ? `; columns suffixed _clutch: ${names[1]}` : ''}`,
+        `vibromotor time history, run: ${names[0]}${names[1] ? `; columns suffixed _${suffix}: ${names[1]}` : ''}`,
         stamp(),
-        `${samples} samples, one every ${stride} time step(s) of dt = ${dt} (as drawn; the drawing's width sets the sampling)`,
+        `${samples} samples, ${sampling} (as drawn; the drawing's width sets the sampling)`,
         'v1 = du1/dt, v2 = du2/dt, engaged = 1 while the coupling acts',
       ],
     });

@@ -4,16 +4,18 @@ import { defaultState } from '../../www/state.js';
 
 /** The paper's values (13)–(14), as the engine reports them. */
 export const ENGINE_PARAMS = { mu: 2, h1: 0.1, h2: 0.1, n1: 1, a: 0.5, f2: 0.001, lambda: 100, initial: { u1: 0, u2: 0, v1: 0.05, v2: 0.15 } };
-export const ENGINE_SETTINGS = { model: 'penalty', switch_rule: 'located', dt: null, periods: null, max_periods: 1000, max_steps: 50_000_000, tolerance: 1e-9, warm_start: false };
+export const ENGINE_SETTINGS = { model: 'penalty', method: 'newmark', switch_rule: 'located', dt: null, periods: null, max_periods: 1000, max_steps: 50_000_000, tolerance: 1e-9, warm_start: false };
 
 /** The page's default state from those. */
 export const DEFAULTS = defaultState(ENGINE_PARAMS, ENGINE_SETTINGS, 0.1);
 
 /**
  * A fake wasm package: a Simulator that refuses μ ≤ 0 as the engine does, records what it is
- * given, and traps (a WebAssembly.RuntimeError) in a drawing method when told to.
+ * given, and traps (a WebAssembly.RuntimeError) in a drawing method when told to. Its exact
+ * method has no time step (steps_per_period 0) and its η differs from Newmark's by 1e-6
+ * relative; `exactFails` makes the exact method refuse.
  */
-export function fakeWasm({ stepsPerPeriod = 1000 } = {}) {
+export function fakeWasm({ stepsPerPeriod = 1000, exactFails = false } = {}) {
   const made = [];
   class Simulator {
     constructor() {
@@ -29,10 +31,25 @@ export function fakeWasm({ stepsPerPeriod = 1000 } = {}) {
       if (!(p.mu > 0)) throw new Error(`mu must be > 0, got ${p.mu}`);
       this.calls.push(['set_params', p]);
     }
-    set_settings(s) { this.calls.push(['set_settings', s]); }
+    set_settings(s) {
+      this.calls.push(['set_settings', s]);
+      this.method = s.method;
+    }
     set_omega(o) { this.calls.push(['set_omega', o]); }
-    set_overlay(on) { this.calls.push(['set_overlay', on]); }
-    characteristics() { return { steps_per_period: stepsPerPeriod, periods: 4, converged: true, eta: 0.1 }; }
+    set_comparison(kind) {
+      if (!['none', 'model', 'method'].includes(kind)) throw new Error(`comparison must be one of "none", "model", "method", got "${kind}"`);
+      this.calls.push(['set_comparison', kind]);
+    }
+    characteristics() {
+      this.calls.push(['characteristics']);
+      if (this.method === 'exact') return this.exact_characteristics();
+      return { steps_per_period: stepsPerPeriod, periods: 4, converged: true, mean_v2: 0.03, a_v: 0.0127, eta: 0.1 };
+    }
+    exact_characteristics() {
+      if (exactFails) throw new Error('the exact method needs more evaluations than its budget');
+      return { steps_per_period: 0, periods: 5, converged: true, mean_v2: 0.03, a_v: 0.0127, eta: 0.1 * (1 + 1e-6) };
+    }
+    draw_curve(canvas, kind) { this.calls.push(['draw_curve', kind]); }
     run_history(tEnd, samples) {
       this.calls.push(['run_history', tEnd, samples]);
       return { dt: 0.01, samples, t_end: tEnd };
