@@ -7,8 +7,14 @@
  * compared with a reference computed once by the engine with a fine step and a tight tolerance.
  * The figures go to `window.benchResult`, and `document.body.dataset.done` becomes "1" (or
  * "error", with the message in `window.benchError`).
+ *
+ * Issue 10's figure: SWEEP-120 with the exact method through `sweep_packed` on one thread,
+ * this page's main thread, the baseline's own, timed interleaved with it (`timeOneThread`);
+ * Newmark's through the same call beside it. Its points go back to bench/run.mjs, which holds
+ * them to the native engine's exact answer.
  */
 import { SweepPool } from '../www/sweep-pool.js';
+import init, { sweep_packed } from '../www/pkg/vibromotor.js';
 import { baselineSweep, PAPER } from './baseline.js';
 
 const query = new URLSearchParams(location.search);
@@ -97,6 +103,44 @@ async function timeBoth(pool, omegas, runs, baselineRuns) {
   return { times, busy, result, baseTimes, base };
 }
 
+/** One SWEEP-120 through `sweep_packed` on this thread, unpacked like the pool's results. */
+function timedPacked(settings, omegas) {
+  const t0 = performance.now();
+  const data = sweep_packed(PAPER, settings, omegas);
+  const ms = performance.now() - t0;
+  const n = omegas.length;
+  const block = (k) => Array.from(data.subarray(k * n, (k + 1) * n));
+  return { ms, result: { omega: block(0), mean_v2: block(1), a_n: block(2), a_v: block(3), eta: block(4), energy_residual: block(5), converged: block(7) } };
+}
+
+/**
+ * Times the exact method's and Newmark's SWEEP-120 through `sweep_packed` on this thread and the
+ * baseline on the same thread, interleaved (exact, Newmark, and every few rounds the baseline),
+ * after a warm-up of each, for the same reason as `timeBoth`.
+ */
+function timeOneThread(omegas, runs, baselineRuns) {
+  const exactSettings = { ...SETTINGS, method: 'exact' };
+  const newmarkSettings = { ...SETTINGS, method: 'newmark' };
+  for (let i = 0; i < WARMUP; i++) {
+    timedPacked(exactSettings, omegas);
+    timedPacked(newmarkSettings, omegas);
+  }
+  const exact = [];
+  const newmark = [];
+  const base = [];
+  let result;
+  for (let b = 0; b < Math.max(runs, baselineRuns); b++) {
+    if (b < runs) {
+      const t = timedPacked(exactSettings, omegas);
+      exact.push(t.ms);
+      result = t.result;
+      newmark.push(timedPacked(newmarkSettings, omegas).ms);
+    }
+    if (Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > base.length) base.push(timedBaseline(omegas).ms);
+  }
+  return { exact, newmark, base, result };
+}
+
 /** Times `runs` sweeps through `pool` after the warm-up. */
 async function timePool(pool, omegas, runs) {
   for (let i = 0; i < WARMUP; i++) await timedSweep(pool, omegas);
@@ -144,7 +188,19 @@ async function main() {
   out.singleBusyMs = median(one.busy);
   single.terminate();
 
-  out.baselineMs = median(ours.baseTimes);
+  await init();
+  const thread = timeOneThread(omegas, RUNS, BASELINE_RUNS);
+  out.exactOneMs = median(thread.exact);
+  out.exactOneMinMs = Math.min(...thread.exact);
+  out.newmarkOneMs = median(thread.newmark);
+  out.exactUnconverged = thread.result.converged.filter((c) => c !== 1).length;
+  // Every point, for bench/run.mjs to compare with the native engine's exact answer.
+  out.exactPoints = thread.result;
+  out.baselineOneMs = median(thread.base);
+
+  // The baseline's figure: every run of it, beside the pool's and beside the one-thread sweeps.
+  out.baselineMs = median([...ours.baseTimes, ...thread.base]);
+  out.baselineRuns = ours.baseTimes.length + thread.base.length;
   out.baselineSteps = ours.base.steps;
   out.baselineError = worstError(ours.base, reference);
 

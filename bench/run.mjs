@@ -9,12 +9,16 @@
  *                      [--no-page]   (SWEEP-120 only, without the page measurements)
  *                      [--native criterion.log]   (criterion's output, for the native rows)
  *
+ * The exact method's SWEEP-120 points are held to the native CLI's exact answer at the same ω
+ * (target/release/vibromotor, or $VIBROMOTOR_CLI; `cargo build --release --bin vibromotor`).
+ *
  * Build first (scripts/bench.sh does): `npm run build` (wasm-pack --release into www/pkg, then
  * dist/). Playwright comes from `playwright-core` (or `@playwright/test`) in
  * node_modules, or from the module path in $PLAYWRIGHT_CORE; the browser is /usr/bin/chromium
  * (or $CHROMIUM). The figures are printed, never asserted: the exit code says only whether the
  * benchmark ran.
  */
+import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -33,6 +37,10 @@ const ROOT = process.env.BENCH_ROOT ?? join(dirname(fileURLToPath(import.meta.ur
  */
 const PAGE_ROOT = existsSync(join(ROOT, 'dist', 'index.html')) ? join(ROOT, 'dist') : ROOT;
 const WASM = join(PAGE_ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
+/** The native CLI of this checkout (not of $BENCH_ROOT's copy: the native engine is the same). */
+const CLI = process.env.VIBROMOTOR_CLI ?? join(dirname(fileURLToPath(import.meta.url)), '..', 'target', 'release', 'vibromotor');
+/** Issue 10's size limit of the .wasm, raw, in bytes. */
+const WASM_LIMIT = 350_000;
 
 
 function option(name, fallback) {
@@ -112,6 +120,33 @@ function parseCriterion(text) {
   return out;
 }
 
+/**
+ * The worst relative difference between the exact SWEEP-120 of the browser (`points`: arrays of
+ * omega, mean_v2, a_n, a_v, eta) and the native CLI's `characteristics --method exact` at the
+ * same ω (each written with String(x), so the CLI reads the very same doubles). Returns
+ * { error, field, omega } or { note } when the CLI is missing or fails.
+ */
+function exactAgreement(points) {
+  if (!points) return { note: 'no exact points' };
+  if (!existsSync(CLI)) return { note: `no native CLI at ${CLI} (cargo build --release --bin vibromotor)` };
+  let native;
+  try {
+    const args = ['characteristics', '--omega', points.omega.map(String).join(','), '--method', 'exact', '--format', 'json'];
+    native = JSON.parse(execFileSync(CLI, args, { encoding: 'utf8', maxBuffer: 1 << 26 }));
+  } catch (err) {
+    return { note: `the CLI failed: ${err.message.split('\n')[0]}` };
+  }
+  let worst = { error: 0, field: '', omega: NaN };
+  for (const field of ['mean_v2', 'a_n', 'a_v', 'eta']) {
+    native.forEach((c, i) => {
+      const e = Math.abs(points[field][i] - c[field]) / Math.abs(c[field]);
+      // A NaN (a missing point) is the worst error, not one to pass over.
+      if (!(e <= worst.error)) worst = { error: e, field, omega: c.omega };
+    });
+  }
+  return worst;
+}
+
 /** PASS or MISS, or a dash where the figure could not be measured. */
 function verdict(ok) {
   return ok === undefined ? '-' : ok ? 'PASS' : 'MISS';
@@ -183,6 +218,9 @@ async function main() {
 
   const ratio = h.baselineMs / h.oursMs;
   const accurate = (e) => e && e.error <= 1e-4;
+  // The exact method's speed-up, against the baseline runs interleaved with it on the same thread.
+  const exactRatio = h.baselineOneMs / h.exactOneMs;
+  const agreement = exactAgreement(h.exactPoints);
   const rows = [
     ...(settings ? [['engine settings tried', settings, '', '']] : []),
     ['SWEEP-120 wasm, worker pool (median)', `${fmt.ms(h.oursMs)} (min ${fmt.ms(h.oursMinMs)}, max ${fmt.ms(h.oursMaxMs)}; ${h.runs} runs, ${h.workers} workers)`, '≤ 25 ms', verdict(h.oursMs <= 25)],
@@ -192,6 +230,11 @@ async function main() {
     ['speed-up over the baseline', `${ratio.toFixed(1)}×`, '≥ 10×', verdict(ratio >= 10)],
     ['worst rel. error, wasm', fmt.err(h.oursError), '≤ 1e-4', verdict(accurate(h.oursError))],
     ['worst rel. error, baseline', fmt.err(h.baselineError), '(reported)', ''],
+    ['SWEEP-120 exact, sweep_packed, one thread (median)', `${fmt.ms(h.exactOneMs)} (min ${fmt.ms(h.exactOneMinMs)}; main thread, ${h.runs} runs; ${h.exactUnconverged} unconverged)`, '', ''],
+    ['  Newmark through the same call, same thread', `${fmt.ms(h.newmarkOneMs)}`, '', ''],
+    ['  the baseline interleaved with them', `${fmt.ms(h.baselineOneMs)}`, '', ''],
+    ['speed-up of the exact sweep over the baseline', `${exactRatio.toFixed(1)}× (same thread, same run)`, '≥ 60×', verdict(exactRatio >= 60)],
+    ['worst rel. error, exact vs native --method exact', agreement.note ? `n/a (${agreement.note})` : fmt.err(agreement), '≤ 1e-9', verdict(agreement.note ? undefined : agreement.error <= 1e-9)],
     ['reference (dt 0.0005, tol 1e-11)', `${fmt.ms(h.referenceMs)}, ${(h.referenceSteps / 1e6).toFixed(1)} M steps, ${h.referenceUnconverged} unconverged`, '', ''],
     ['steps, wasm / baseline', `${(h.oursSteps / 1e6).toFixed(2)} M / ${(h.baselineSteps / 1e6).toFixed(2)} M`, '', ''],
     ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],
@@ -205,7 +248,7 @@ async function main() {
     ['longest main-thread task during sweeps', p.longtask ? `${p.longtask.count ? fmt.ms(p.longtask.longest) : 'none over 50 ms'} (${p.longtask.count} tasks over 50 ms in a drag of ${p.longtask.sweeps} inputs, each asking for new curves)` : `n/a (${p.longtaskNote})`, '≤ 50 ms', verdict(p.longtask ? p.longtask.longest <= 50 : undefined)],
     ['cold load to first drawn chart (median)', p.load ? `${fmt.ms(p.load.median)} (max ${fmt.ms(p.load.max)}, ${p.load.count} loads)` : `n/a (${p.loadNote})`, '≤ 1000 ms', verdict(p.load ? p.load.median <= 1000 : undefined)],
     ...nativeRows(native),
-    ['.wasm size raw / gzip -9', `${fmt.kb(wasmRaw)} / ${fmt.kb(wasmGzip)}`, '≤ 300 KB', verdict(wasmRaw <= 300 * 1024)],
+    ['.wasm size raw / gzip -9', `${wasmRaw.toLocaleString('en')} bytes / ${fmt.kb(wasmGzip)}`, `≤ ${WASM_LIMIT.toLocaleString('en')} bytes`, verdict(wasmRaw <= WASM_LIMIT)],
   ];
   const where = PAGE_ROOT === ROOT ? 'index.html at the repository root' : 'dist/index.html';
   const busy = `load average ${loadBefore.toFixed(1)} before, ${loadavg()[0].toFixed(1)} after`;
@@ -214,7 +257,7 @@ async function main() {
   if (loadBefore > 1.5) {
     console.log(`\nnote: the machine was busy (load average ${loadBefore.toFixed(1)} on ${h.cores} cores); the times are slower than on a quiet machine, the pool's most of all.`);
   }
-  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip }, null, 2));
+  if (jsonOut) writeFileSync(jsonOut, JSON.stringify({ harness: h, page: p, wasmRaw, wasmGzip, exactAgreement: agreement }, null, 2));
 }
 
 main().catch((err) => {

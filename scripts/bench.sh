@@ -28,6 +28,8 @@ export PATH="$PWD/node_modules/.bin:$PATH"
 
 say "building the release page: scripts/build.sh (wasm-pack --release, npm's wasm-opt, dist/)"
 bash scripts/build.sh dist >&2
+# The native CLI: bench/run.mjs holds the browser's exact sweep to its answer.
+cargo build --release --bin vibromotor >&2
 
 native_log="$(mktemp)"
 trap 'rm -f "$native_log"' EXIT

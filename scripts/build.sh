@@ -16,9 +16,12 @@ case "$what" in dist | page) ;; *) die "usage: scripts/build.sh [dist|page]" ;; 
 bash scripts/setup.sh build
 check_wasm_opt
 
-say "building the wasm (release, wasm-opt $(wasm-opt --version | awk '{print $3}')) into www/pkg"
+# The wasm build's own optimisation level (the native CLI keeps the workspace's opt-level 3):
+# WASM_OPT_LEVEL=3 or s, to compare them (see the README's benchmarks).
+level="${WASM_OPT_LEVEL:-3}"
+say "building the wasm (release, opt-level $level, wasm-opt $(wasm-opt --version | awk '{print $3}')) into www/pkg"
 # (wasm-pack's "failed to get wasm-pack version" is harmless: it cannot reach the crates.io web API.)
-wasm-pack build crate --target web --release --out-dir ../www/pkg --no-pack
+CARGO_PROFILE_RELEASE_OPT_LEVEL="$level" wasm-pack build crate --target web --release --out-dir ../www/pkg --no-pack
 [ -f www/pkg/vibromotor_bg.wasm ] && [ -f www/pkg/vibromotor.js ] || die "wasm-pack left no www/pkg/vibromotor{.js,_bg.wasm}"
 say "www/pkg/vibromotor_bg.wasm: $(wc -c <www/pkg/vibromotor_bg.wasm) bytes"
 
