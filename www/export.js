@@ -44,15 +44,18 @@ export function historyCsv(series, overlay, { header = [], overlayName = 'clutch
   return lines.join('\n') + '\n';
 }
 
-/** The curves as CSV text, one row per ω and model. */
-export function sweepCsv(curves, names, { header = [] } = {}) {
+/**
+ * The curves as CSV text, one row per ω and run: its model (penalty, clutch) and method
+ * (newmark, exact) in columns of their own, words without commas, so any CSV reader splits them.
+ */
+export function sweepCsv(curves, runs, { header = [] } = {}) {
   const lines = header.map((h) => `# ${h}`);
-  lines.push(['model', ...FIELDS].join(','));
-  const results = [[names[0], curves.primary]];
-  if (curves.overlay) results.push([names[1], curves.overlay]);
-  for (const [model, r] of results) {
+  lines.push(['model', 'method', ...FIELDS].join(','));
+  const results = [[runs[0], curves.primary]];
+  if (curves.overlay) results.push([runs[1], curves.overlay]);
+  for (const [run, r] of results) {
     for (let i = 0; i < r.omega.length; i++) {
-      lines.push([model, ...FIELDS.map((f) => String(r[f][i]))].join(','));
+      lines.push([run.model, run.method, ...FIELDS.map((f) => String(r[f][i]))].join(','));
     }
   }
   return lines.join('\n') + '\n';

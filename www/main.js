@@ -313,7 +313,7 @@ export async function start() {
       log: state.log,
       coarse: COARSE_POINTS,
       // What the curves are of, for their CSV: the state may have moved on when it is saved.
-      label: { hash: encodeHash(state), names: namesOf(runs) },
+      label: { hash: encodeHash(state), names: namesOf(runs), runs },
     }, { patient: sliding });
   }
 

@@ -102,8 +102,9 @@ export function wireExports({ sim, getState, getCurves, getSummary }) {
     if (!curves) return; // the button is disabled then
     const grid = `${curves.omegas.length} points of omega, ${curves.stage} grid${curves.stage === 'coarse' ? ' (the refined curves were still being computed)' : ''}`;
     // The curves' own state and model names: a newer sweep may still be running.
-    const { hash, names } = curves.label;
-    const text = sweepCsv(curves, names, { header: ['vibromotor characteristics against omega', `state ${hash}`, grid] });
+    const { hash, names, runs } = curves.label;
+    const what = names.filter(Boolean).join('; drawn on top: ');
+    const text = sweepCsv(curves, runs, { header: ['vibromotor characteristics against omega', `state ${hash}`, grid, `runs: ${what}`] });
     download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
   });
 }

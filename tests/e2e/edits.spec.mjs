@@ -82,7 +82,9 @@ test('a refused link tried value by value keeps "same friction" when both fricti
 });
 
 test('the curves CSV names the state the curves are of, while newer ones are computed', async ({ page }) => {
-  await open(page, '#omega-min=0.01&mu=0.5');
+  // The integrator's "both" draws Newmark's curves too, whose cost grows with λ (the exact
+  // ones' does not).
+  await open(page, '#omega-min=0.01&mu=0.5&method=both');
   await sweepDone(page);
   // λ = 3000 here makes the next sweep take a second or more: the curves shown are still
   // λ = 100's for a while (on a busy machine the new coarse ones may be in by the click).
@@ -95,12 +97,16 @@ test('the curves CSV names the state the curves are of, while newer ones are com
   const lambda = Number(/[#&]lambda=([^&]+)/.exec(text)[1]);
   const rows = text.trimEnd().split('\n').filter((l) => !l.startsWith('#'));
   const header = rows[0].split(',');
-  // Near the resonance (ω ≈ 1), where η depends on λ.
-  const row = rows
-    .slice(1)
-    .map((r) => r.split(','))
-    .reduce((a, b) => (Math.abs(Math.log(Number(b[header.indexOf('omega')]))) < Math.abs(Math.log(Number(a[header.indexOf('omega')]))) ? b : a));
-  expectCurvePoint(Number(row[header.indexOf('omega')]), Number(row[header.indexOf('eta')]), { mu: 0.5, lambda });
+  expect(header.slice(0, 2)).toEqual(['model', 'method']);
+  // Near the resonance (ω ≈ 1), where η depends on λ; a row of each method.
+  for (const method of ['newmark', 'exact']) {
+    const row = rows
+      .slice(1)
+      .map((r) => r.split(','))
+      .filter((r) => r[1] === method)
+      .reduce((a, b) => (Math.abs(Math.log(Number(b[header.indexOf('omega')]))) < Math.abs(Math.log(Number(a[header.indexOf('omega')]))) ? b : a));
+    expectCurvePoint(Number(row[header.indexOf('omega')]), Number(row[header.indexOf('eta')]), { mu: 0.5, lambda, method }, `${method}: `);
+  }
 });
 
 test('a link pasted into the open page, and Back, are followed', async ({ page }) => {
@@ -118,7 +124,8 @@ test('a link pasted into the open page, and Back, are followed', async ({ page }
 });
 
 test('curves that cannot be computed are cleared, not left standing under the new parameters', async ({ page }) => {
-  await open(page);
+  // Newmark's curves (the integrator's "both"); the exact ones are computed at n₁ = 0 too.
+  await open(page, '#method=both');
   await sweepDone(page);
   await expect(page.locator('#export-sweep-csv')).toBeEnabled();
   // n₁ = 0 (no spring) at the lowest ω of the curves needs more steps than a sweep's budget.

@@ -81,14 +81,41 @@ export function native(omega, params = {}) {
   return Array.isArray(out) ? out[0] : out;
 }
 
+/** The native engine's exact characteristics at one ω (`--method exact`). */
+export function exact(omega, params = {}) {
+  return native(omega, { ...params, method: 'exact' });
+}
+
 /**
- * Asserts a point of the curves, η at ω, equals the native engine's with `params`. A sweep may
- * start Newton from its neighbour, so agreement is to the steady-state tolerance (1e-6
- * relative) rather than to rounding.
+ * Asserts a point of the curves, η at ω, equals the native engine's with `params`. The curves
+ * are the exact method's unless `params.method` says 'newmark' (the integrator's "both"). An
+ * exact point agrees to 1e-9; a Newmark sweep may start Newton from its neighbour, so there
+ * agreement is to the steady-state tolerance (1e-6 relative) rather than to rounding.
  */
 export function expectCurvePoint(omega, eta, params = {}, what = '') {
-  const c = native(omega, params);
-  expect(Math.abs(eta - c.eta) / Math.abs(c.eta), `${what}η at ω = ${omega} ${JSON.stringify(params)}`).toBeLessThan(1e-6);
+  const method = params.method ?? 'exact';
+  const c = native(omega, { ...params, method });
+  const tolerance = method === 'exact' ? 1e-9 : 1e-6;
+  expect(Math.abs(eta - c.eta) / Math.abs(c.eta), `${what}η at ω = ${omega} ${JSON.stringify(params)}`).toBeLessThan(tolerance);
+}
+
+/**
+ * Counts the engine's drawing calls of every Simulator (the page's and the curves' own), by
+ * wrapping the methods on the class; returns the counts, read later in the page as
+ * `window.__draws`.
+ */
+export async function countDraws(page) {
+  await page.evaluate(() => {
+    const proto = window.vibromotor.wasm.Simulator.prototype;
+    window.__draws = { history: 0, phase: 0, curve: 0 };
+    for (const [k, key] of [['draw_history', 'history'], ['draw_phase', 'phase'], ['draw_curve', 'curve']]) {
+      const f = proto[k];
+      proto[k] = function (...a) {
+        window.__draws[key]++;
+        return f.apply(this, a);
+      };
+    }
+  });
 }
 
 /** |a − b| ≤ rel·max(|a|, |b|) + abs. */

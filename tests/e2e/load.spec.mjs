@@ -1,7 +1,7 @@
 // The release page loads in a real browser: the wasm (after wasm-opt) instantiates, every chart
 // is drawn, the read-outs are filled and agree with the native engine, and nothing is logged
 // as an error. Screenshots of the main views go to test-results/screenshots/.
-import { test, expect, open, readouts, native, expectAgreement, expectCurvePoint, canvasInfo, sweepDone, typeInto, SHOTS, READOUTS, ROOT } from './helpers.mjs';
+import { test, expect, open, readouts, native, expectAgreement, expectCurvePoint, countDraws, canvasInfo, sweepDone, typeInto, SHOTS, READOUTS, ROOT } from './helpers.mjs';
 
 const CANVASES = ['chart-u1', 'chart-u2', 'chart-v1', 'chart-v2', 'chart-w', 'chart-phase', 'chart-eta', 'chart-mean-v2', 'chart-a-n', 'chart-a-v', 'schematic'];
 
@@ -52,25 +52,24 @@ test('the curves come from the worker pool and end in the "done" state', async (
   expectCurvePoint(curves.omegas[k], curves.eta[k]);
 });
 
-// λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) take several frames, as any
-// setting does on a slow machine: a drag's inputs then come faster than the curves complete.
-// A page that restarts the sweep on every input shows no curve there until the drag ends (0 in
-// 1.5 s); this one shows a new coarse curve every few hundred ms (4–5 where this was written).
+// λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) of Newmark's method take
+// several frames, as any setting does on a slow machine: a drag's inputs then come faster than
+// the curves complete. (The exact curves cost no more at λ = 1000, so the integrator's "both",
+// whose curves are Newmark's, keeps the case.) A page that restarts the sweep on every input
+// shows no curve there until the drag ends (0 in 1.5 s); this one shows a new coarse curve
+// every few hundred ms (4–5 where this was written).
 const DRAGS = [
   ['the defaults', ''],
-  ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01'],
+  ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01&method=both'],
 ];
 for (const [name, hash] of DRAGS) {
   test(`in a steady drag (an input every frame) the phase portrait and the curves follow too: ${name}`, async ({ page }) => {
     await open(page, hash);
     await sweepDone(page);
+    // The exact curves beside Newmark's read-outs are drawn by a Simulator of their own.
+    await countDraws(page);
     const drawn = await page.evaluate(async () => {
-      const sim = window.vibromotor.sim;
-      const n = { history: 0, phase: 0, curve: 0, results: 0, frames: 0 };
-      for (const [k, key] of [['draw_history', 'history'], ['draw_phase', 'phase'], ['draw_curve', 'curve']]) {
-        const f = sim[k].bind(sim);
-        sim[k] = (...a) => (n[key]++, f(...a));
-      }
+      const n = { results: 0, frames: 0 };
       const el = document.querySelector('#slider-mu');
       let last = window.vibromotor.curves;
       const t0 = performance.now();
@@ -82,7 +81,7 @@ for (const [name, hash] of DRAGS) {
         if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
       }
       el.dispatchEvent(new Event('change', { bubbles: true })); // the pointer is released
-      return n;
+      return { ...n, ...window.__draws };
     });
     expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
     // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
@@ -98,12 +97,13 @@ for (const [name, hash] of DRAGS) {
       return { stage: curves.stage, mu: state.mu, omega: curves.omegas[k], eta: curves.primary.eta[k] };
     });
     expect(end.stage).toBe('refined');
-    expectCurvePoint(end.omega, end.eta, { mu: end.mu, ...(hash ? { lambda: 1000 } : {}) });
+    expectCurvePoint(end.omega, end.eta, { mu: end.mu, ...(hash ? { lambda: 1000, method: 'newmark' } : {}) });
   });
 }
 
 test('a typed value does not wait for a slow sweep: a mistaken λ is corrected at once', async ({ page }) => {
-  await open(page, '#omega-min=0.01&mu=0.5');
+  // Newmark's curves (the integrator's "both"): the exact ones cost no more at a large λ.
+  await open(page, '#omega-min=0.01&mu=0.5&method=both');
   await sweepDone(page);
   // λ = 3000 here makes the coarse sweep take seconds (ω = 0.01 needs ~3·10⁶ steps a period).
   await typeInto(page, 'lambda', 3000);
@@ -120,7 +120,7 @@ test('a typed value does not wait for a slow sweep: a mistaken λ is corrected a
   expect(seen.map((r) => r.stage)).toEqual(['coarse', 'refined']);
   for (const r of seen) {
     const k = Math.floor(r.omegas.length / 3);
-    expectCurvePoint(r.omegas[k], r.eta[k], { mu: 0.5, lambda: 100 }, `${r.stage} `);
+    expectCurvePoint(r.omegas[k], r.eta[k], { mu: 0.5, lambda: 100, method: 'newmark' }, `${r.stage} `);
   }
 });
 

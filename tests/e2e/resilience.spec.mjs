@@ -47,16 +47,17 @@ test('a worker killed in the middle of a sweep: its chunks go to another, the po
 test('a drawing that throws is reported, tried again, and the report goes once it draws', async ({ page }) => {
   await open(page);
   await sweepDone(page);
+  // On the class: the exact curves beside Newmark's read-outs have a Simulator of their own.
   await page.evaluate(() => {
-    const sim = window.vibromotor.sim;
-    const draw = sim.draw_curve.bind(sim);
+    const proto = window.vibromotor.wasm.Simulator.prototype;
+    const draw = proto.draw_curve;
     let fail = 2; // the first retry fails as well
-    sim.draw_curve = (...args) => {
+    proto.draw_curve = function (...args) {
       if (fail > 0) {
         fail--;
         throw new Error('canvas lost');
       }
-      return draw(...args);
+      return draw.apply(this, args);
     };
   });
   const eta = await canvasInfo(page, 'chart-eta');

@@ -1,6 +1,6 @@
 // Presets, the URL hash, bad input and the CSV exports.
 import { readFileSync } from 'node:fs';
-import { test, expect, open, readouts, readoutsChange, native, expectAgreement, sweepDone, typeInto, PAPER, SHOTS } from './helpers.mjs';
+import { test, expect, open, readouts, readoutsChange, native, exact, expectAgreement, sweepDone, typeInto, PAPER, SHOTS } from './helpers.mjs';
 
 /** The values shown in the parameter fields. */
 async function fields(page, names) {
@@ -220,17 +220,21 @@ test('the curves CSV downloads with its header and one row per ω point and mode
   const rows = text.trimEnd().split('\n').filter((l) => !l.startsWith('#'));
   expect(text).toContain('37 points of omega, refined grid');
   const header = rows[0].split(',');
-  expect(header[0]).toBe('model');
+  expect(header.slice(0, 2)).toEqual(['model', 'method']);
   for (const f of ['omega', 'mean_v2', 'a_n', 'a_v', 'eta']) expect(header).toContain(f);
   expect(rows.length - 1).toBe(2 * 37);
   const col = (name) => header.indexOf(name);
-  const models = new Set(rows.slice(1).map((r) => r.split(',')[0]));
-  expect(models.size).toBe(2);
-  // A row carries the engine's numbers: check one against the native CLI.
-  const row = rows[1 + 10].split(',');
-  const omega = Number(row[col('omega')]);
-  const c = native(omega);
-  for (const f of ['mean_v2', 'a_v', 'eta']) {
-    expect(Math.abs(Number(row[col(f)]) - c[f]) / Math.abs(c[f]), `${f} at ω = ${omega}`).toBeLessThan(1e-6);
+  // The curves are the exact method's, for both models.
+  const runs = new Set(rows.slice(1).map((r) => r.split(',').slice(0, 2).join(' ')));
+  expect([...runs].sort()).toEqual(['clutch exact', 'penalty exact']);
+  expect(text).toContain('runs: penalty model, exact; drawn on top: ideal clutch, exact');
+  // A row carries the engine's numbers: one of each model against the native CLI's exact answer.
+  for (const k of [1 + 10, 1 + 37 + 10]) {
+    const row = rows[k].split(',');
+    const omega = Number(row[col('omega')]);
+    const c = exact(omega, { model: row[0] });
+    for (const f of ['mean_v2', 'a_v', 'eta']) {
+      expect(Math.abs(Number(row[col(f)]) - c[f]) / Math.abs(c[f]), `${row[0]}: ${f} at ω = ${omega}`).toBeLessThan(1e-9);
+    }
   }
 });
