@@ -53,7 +53,7 @@ export function showReadouts(result, state) {
   line.hidden = !o;
   if (o) {
     const [, name] = namesOf(historyRuns(state));
-    line.textContent = `Drawn on top in orange, ${name}, at the same ω: mean du₂/dt = ${fmt(o.mean_v2)}, A_n = ${fmt(o.a_n)}, A_v = ${fmt(o.a_v)}, η = ${fmt(o.eta)}, ${o.periods} periods to steady state.`;
+    line.textContent = `In orange, at the same ω — ${name}: mean du₂/dt = ${fmt(o.mean_v2)}, A_n = ${fmt(o.a_n)}, A_v = ${fmt(o.a_v)}, η = ${fmt(o.eta)}, ${o.periods} periods to steady state.`;
   }
 }
 
