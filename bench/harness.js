@@ -120,12 +120,15 @@ function timedPacked(settings, omegas) {
  */
 function timeOneThread(omegas, runs, baselineRuns) {
   const exactSettings = { ...SETTINGS, method: 'exact' };
+  const warmSettings = { ...exactSettings, warm_start: true };
   const newmarkSettings = { ...SETTINGS, method: 'newmark' };
   for (let i = 0; i < WARMUP; i++) {
     timedPacked(exactSettings, omegas);
+    timedPacked(warmSettings, omegas);
     timedPacked(newmarkSettings, omegas);
   }
   const exact = [];
+  const warm = [];
   const newmark = [];
   const base = [];
   let result;
@@ -134,11 +137,12 @@ function timeOneThread(omegas, runs, baselineRuns) {
       const t = timedPacked(exactSettings, omegas);
       exact.push(t.ms);
       result = t.result;
+      warm.push(timedPacked(warmSettings, omegas).ms);
       newmark.push(timedPacked(newmarkSettings, omegas).ms);
     }
     if (Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > base.length) base.push(timedBaseline(omegas).ms);
   }
-  return { exact, newmark, base, result };
+  return { exact, warm, newmark, base, result };
 }
 
 /** Times `runs` sweeps through `pool` after the warm-up. */
@@ -192,6 +196,7 @@ async function main() {
   const thread = timeOneThread(omegas, RUNS, BASELINE_RUNS);
   out.exactOneMs = median(thread.exact);
   out.exactOneMinMs = Math.min(...thread.exact);
+  out.exactWarmOneMs = median(thread.warm);
   out.newmarkOneMs = median(thread.newmark);
   out.exactUnconverged = thread.result.converged.filter((c) => c !== 1).length;
   // Every point, for bench/run.mjs to compare with the native engine's exact answer.

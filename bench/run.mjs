@@ -174,6 +174,12 @@ function nativeRows(native) {
   }
   const sweep = native['sweep/SWEEP-120'];
   if (sweep?.time) rows.push(['native SWEEP-120, one core (criterion)', fmt.ms(sweep.time), '', '']);
+  // The exact integrator's steady states per second over SWEEP-120's grid (issue 10: ≥ 50,000).
+  const [cold, warm] = ['exact/steady-states-cold', 'exact/steady-states-warm'].map((n) => native[n]?.thrpt);
+  if (cold) {
+    const rate = (v) => `${Math.round(v).toLocaleString('en')}/s`;
+    rows.push(['native exact steady states, one core (criterion)', `${rate(cold)} cold${warm ? `, ${rate(warm)} warm-started` : ''}`, '≥ 50,000/s', verdict(cold >= 50_000)]);
+  }
   return rows.length ? rows : [['native (criterion)', 'n/a (no figures found in its output)', '', '']];
 }
 
@@ -231,10 +237,11 @@ async function main() {
     ['worst rel. error, wasm', fmt.err(h.oursError), '≤ 1e-4', verdict(accurate(h.oursError))],
     ['worst rel. error, baseline', fmt.err(h.baselineError), '(reported)', ''],
     ['SWEEP-120 exact, sweep_packed, one thread (median)', `${fmt.ms(h.exactOneMs)} (min ${fmt.ms(h.exactOneMinMs)}; main thread, ${h.runs} runs; ${h.exactUnconverged} unconverged)`, '', ''],
+    ['  the same with warm_start (each ω from its neighbour)', `${fmt.ms(h.exactWarmOneMs)}`, '', ''],
     ['  Newmark through the same call, same thread', `${fmt.ms(h.newmarkOneMs)}`, '', ''],
     ['  the baseline interleaved with them', `${fmt.ms(h.baselineOneMs)}`, '', ''],
     ['speed-up of the exact sweep over the baseline', `${exactRatio.toFixed(1)}× (same thread, same run)`, '≥ 60×', verdict(exactRatio >= 60)],
-    ['worst rel. error, exact vs native --method exact', agreement.note ? `n/a (${agreement.note})` : fmt.err(agreement), '≤ 1e-9', verdict(agreement.note ? undefined : agreement.error <= 1e-9)],
+    ['worst rel. error, exact vs native --method exact', agreement.note ? `n/a (${agreement.note})` : agreement.error === 0 ? `0 (all ${h.exactPoints.omega.length} points equal to the last bit)` : fmt.err(agreement), '≤ 1e-9', verdict(agreement.note ? undefined : agreement.error <= 1e-9)],
     ['reference (dt 0.0005, tol 1e-11)', `${fmt.ms(h.referenceMs)}, ${(h.referenceSteps / 1e6).toFixed(1)} M steps, ${h.referenceUnconverged} unconverged`, '', ''],
     ['steps, wasm / baseline', `${(h.oursSteps / 1e6).toFixed(2)} M / ${(h.baselineSteps / 1e6).toFixed(2)} M`, '', ''],
     ['steps/s, wasm pool / one worker / baseline', `${fmt.rate(h.oursSteps / (h.oursMs / 1e3))} / ${fmt.rate(h.oursSteps / (h.singleMs / 1e3))} / ${fmt.rate(h.baselineSteps / (h.baselineMs / 1e3))}`, '', ''],

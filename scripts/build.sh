@@ -16,8 +16,11 @@ case "$what" in dist | page) ;; *) die "usage: scripts/build.sh [dist|page]" ;; 
 bash scripts/setup.sh build
 check_wasm_opt
 
-# The wasm build's own optimisation level (the native CLI keeps the workspace's opt-level 3):
-# WASM_OPT_LEVEL=3 or s, to compare them (see the README's benchmarks).
+# The wasm build's own optimisation level (the native CLI keeps the workspace's opt-level 3).
+# Measured 2026-12-15 (README, Benchmarks): s makes the .wasm 11 % smaller (309,580 bytes against
+# 348,612) but SWEEP-120 17-26 % slower with the exact method (10.9-11.7 ms against 9.2-9.3, one
+# thread) and 25-35 % slower with Newmark's (14.7-15.7 against 11.6-11.8), so 3 stays the
+# default; WASM_OPT_LEVEL=s builds the small one, should the size limit (350,000 bytes) need it.
 level="${WASM_OPT_LEVEL:-3}"
 say "building the wasm (release, opt-level $level, wasm-opt $(wasm-opt --version | awk '{print $3}')) into www/pkg"
 # (wasm-pack's "failed to get wasm-pack version" is harmless: it cannot reach the crates.io web API.)
