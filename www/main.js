@@ -168,6 +168,8 @@ export async function start() {
     el('option', { value: 'located', text: 'located: steps split where du₁/dt − du₂/dt changes sign' }),
     el('option', { value: 'stepstart', text: 'step start: coupling fixed for each whole step' }),
   );
+  // Said where the disabled controls are: the exact method has nothing for them to set.
+  const exactNote = el('p', { id: 'numerics-exact-note', class: 'info', text: 'The exact integrator takes no time step: dt and the switching rule apply to Newmark’s method only.' });
   const edits = new Edits({ getState: () => state, attempt, view: null, labelOf });
   const panel = buildControls($('controls'), defaults, {
     onSet: timed((name, value) => edits.set(name, value)),
@@ -179,6 +181,7 @@ export async function start() {
     extras: {
       mass1: [el('label', { class: 'check' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
       numerics: [
+        exactNote,
         el('label', { class: 'check' }, dtAuto, ' automatic time step (recommended)'),
         el('label', { class: 'check' }, periodsAuto, ` automatic N: ${control('periods').def} periods, fewer at low ω (at most ${AUTO_HISTORY_STEPS.toLocaleString('en')} steps, never short of the steady state)`),
         el('label', { class: 'select' }, 'Switching rule ', rule),
@@ -245,6 +248,7 @@ export async function start() {
     if (state.dtAuto && stepped && result) panel.show('dt', result.summary.dt);
     if (state.periodsAuto) panel.show('periods', state.periods);
     rule.disabled = state.model === 'clutch' || !stepped;
+    exactNote.hidden = stepped;
     // The ideal clutch is the λ → ∞ limit: λ means nothing to it.
     panel.enable('lambda', state.model !== 'clutch');
     const legends = { history: namesOf(historyRuns(state)), curves: namesOf(curveRuns(state)) };

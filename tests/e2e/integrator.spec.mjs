@@ -37,6 +37,7 @@ test('the exact integrator: read-outs equal the native --method exact to 1e-9, d
   await open(page, '#omega=0.5');
   const newmark = await readouts(page);
   expectAgreement(newmark, native(0.5));
+  await expect(page.locator('#numerics-exact-note')).toBeHidden();
   await page.locator('#param-method').selectOption('exact');
   const shown = await readoutsChange(page, newmark, 'the exact method changes the read-outs');
   expectAgreement(shown, exact(0.5));
@@ -46,6 +47,7 @@ test('the exact integrator: read-outs equal the native --method exact to 1e-9, d
   await expect(page.locator('#out-chatter-bound')).toContainText('none');
   await expect(page.locator('#param-dt-auto')).toBeDisabled();
   await expect(page.locator('#param-switch-rule')).toBeDisabled();
+  await expect(page.locator('#numerics-exact-note')).toBeVisible();
   await expect(page.locator('#history-info')).toContainText('exact motion, no time step');
   expect(await value(page, 'out-steps')).toBe(exact(0.5).steps);
   await expect(page.locator('#out-steps')).toContainText('evaluations');
