@@ -74,6 +74,12 @@ function timedBaseline(omegas) {
 }
 
 /**
+ * Whether a baseline run is due after round `b` of `runs` engine rounds, `done` of the
+ * `baselineRuns` having run: they are spread evenly among the engine's.
+ */
+const baselineDue = (b, runs, baselineRuns, done) => Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > done;
+
+/**
  * Times `runs` sweeps through `pool` and `baselineRuns` baseline sweeps, after the warm-up,
  * interleaved (a few engine runs, one baseline run, and again), so that both are sampled over
  * the same stretch of time: on a shared machine whose load drifts, timing one after the other
@@ -87,14 +93,13 @@ async function timeBoth(pool, omegas, runs, baselineRuns) {
   const baseTimes = [];
   let result;
   for (let b = 0; b < Math.max(runs, baselineRuns); b++) {
-    // Spread the baseline runs evenly among the engine runs.
     if (b < runs) {
       const t = await timedSweep(pool, omegas);
       times.push(t.ms);
       busy.push(t.result.busyMs);
       result = t.result;
     }
-    if (Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > baseTimes.length) {
+    if (baselineDue(b, runs, baselineRuns, baseTimes.length)) {
       const t = timedBaseline(omegas);
       baseTimes.push(t.ms);
       base = t.result;
@@ -140,7 +145,7 @@ function timeOneThread(omegas, runs, baselineRuns) {
       warm.push(timedPacked(warmSettings, omegas).ms);
       newmark.push(timedPacked(newmarkSettings, omegas).ms);
     }
-    if (Math.floor(((b + 1) * baselineRuns) / Math.max(runs, baselineRuns)) > base.length) base.push(timedBaseline(omegas).ms);
+    if (baselineDue(b, runs, baselineRuns, base.length)) base.push(timedBaseline(omegas).ms);
   }
   return { exact, warm, newmark, base, result };
 }
