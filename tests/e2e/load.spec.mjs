@@ -55,12 +55,13 @@ test('the curves come from the worker pool and end in the "done" state', async (
 // λ = 1000 down to ω = 0.01 makes one coarse sweep (24 points) of Newmark's method take
 // several frames, as any setting does on a slow machine: a drag's inputs then come faster than
 // the curves complete. (The exact curves cost no more at λ = 1000, so the integrator's "both",
-// whose curves are Newmark's, keeps the case.) A page that restarts the sweep on every input
-// shows no curve there until the drag ends (0 in 1.5 s); this one shows a new coarse curve
-// every few hundred ms (4–5 where this was written).
+// whose curves are Newmark's, keeps the case; and ω = 3 keeps the main thread's own Newmark run
+// short, which at ω = 0.1 would take the cores the two sweeps share.) A page that restarts the
+// sweep on every input shows no curve there until the drag ends (0 in 1.5 s); this one shows a
+// new coarse curve every few hundred ms (3–5 where this was written).
 const DRAGS = [
   ['the defaults', ''],
-  ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01&method=both'],
+  ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01&method=both&omega=3'],
 ];
 for (const [name, hash] of DRAGS) {
   test(`in a steady drag (an input every frame) the phase portrait and the curves follow too: ${name}`, async ({ page }) => {
