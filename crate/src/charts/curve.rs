@@ -210,9 +210,18 @@ fn draw_on(
             curve.kind.symbol(),
             value(v)
         )];
-        if let (Some(o), Some((_, _, name))) = (o, curve.overlay) {
-            // The first word of the model's name ("ideal clutch …" → "clutch") is enough.
-            let short = if name.contains("clutch") {
+        if let (Some(o), Some((_, primary, name))) = (o, curve.overlay) {
+            // One word says what the overlay differs in: the method where the two runs differ
+            // in it ("penalty model, exact" over "penalty model (paper)" → "exact"), else
+            // the model ("ideal clutch …" → "clutch").
+            let exact = |n: &str| n.contains("exact");
+            let short = if exact(name) != exact(primary) {
+                if exact(name) {
+                    "exact"
+                } else {
+                    "Newmark"
+                }
+            } else if name.contains("clutch") {
                 "clutch"
             } else {
                 "penalty"

@@ -136,6 +136,16 @@ impl Simulator {
         s
     }
 
+    /// Settings for characteristics: the exact method takes no time step, so a dt set for
+    /// Newmark is dropped rather than made the exact method's reporting grid (which would
+    /// cost it a piece per grid step and gain nothing).
+    fn for_characteristics(mut s: Settings) -> Settings {
+        if s.method == Method::Exact {
+            s.dt = None;
+        }
+        s
+    }
+
     fn overlay(&self) -> bool {
         self.comparison != Comparison::None
     }
@@ -257,10 +267,10 @@ impl Simulator {
             return Ok(JsValue::UNDEFINED);
         }
         if self.exact.is_none() {
-            let s = Settings {
+            let s = Self::for_characteristics(Settings {
                 method: Method::Exact,
                 ..self.settings
-            };
+            });
             let (c, _) =
                 characteristics_from(&self.params, self.omega, &s, None).map_err(js_error)?;
             self.exact = Some(c);
@@ -314,8 +324,9 @@ impl Simulator {
     pub fn characteristics(&mut self) -> Result<JsValue, JsValue> {
         let (c, warm) = characteristics_from(&self.params, self.omega, &self.settings, None)
             .map_err(js_error)?;
+        let overlay_settings = Self::for_characteristics(self.overlay_settings());
         let o = if self.overlay() {
-            let s = self.overlay_settings();
+            let s = overlay_settings;
             Some(characteristics_from(&self.params, self.omega, &s, None).map_err(js_error)?)
         } else {
             None
@@ -323,9 +334,8 @@ impl Simulator {
         // The steady orbit is only decoration for the phase portrait: should it fail (a step
         // budget), the portrait falls back to the run's last period.
         self.orbit = steady_orbit(&self.params, self.omega, &self.settings, warm).ok();
-        self.overlay_orbit = o.and_then(|(_, w)| {
-            steady_orbit(&self.params, self.omega, &self.overlay_settings(), w).ok()
-        });
+        self.overlay_orbit =
+            o.and_then(|(_, w)| steady_orbit(&self.params, self.omega, &overlay_settings, w).ok());
         self.characteristics = Some(c);
         self.overlay_characteristics = o.map(|(c, _)| c);
         self.exact = (self.settings.method == Method::Exact).then_some(c);
