@@ -58,9 +58,15 @@ impl NodeSet {
     pub(crate) fn with(mut self, i: usize) -> Self {
         let len = usize::from(self.len);
         assert!(len < SET, "a divided difference over more than {SET} nodes");
-        self.n[len] = i as u8;
+        // The first `len` are sorted: insert in place (no general sort, whose code the .wasm
+        // would carry for eight bytes).
+        let mut at = len;
+        while at > 0 && self.n[at - 1] > i as u8 {
+            self.n[at] = self.n[at - 1];
+            at -= 1;
+        }
+        self.n[at] = i as u8;
         self.len += 1;
-        self.n[..=len].sort_unstable();
         self
     }
 
