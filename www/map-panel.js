@@ -16,7 +16,8 @@ import { el } from './controls.js';
 import { MAP_AXES, MAP_QUANTITIES, mapAxis, specOf, mapKey, cellState, cellFields, cellAt, cellCentre, composite, computed, bestCell, mapPageCheck, MAP_FIELDS } from './map-grid.js';
 import { MapRunner } from './map-runner.js';
 import { paramsOf, settingsOf, encodeHash, parseNumber } from './state.js';
-import { fmt, modelNames, SweepStatus } from './readouts.js';
+import { fmt, SweepStatus } from './readouts.js';
+import { mainRun, runName } from './runs.js';
 import { download, mapCsv } from './export.js';
 
 const $ = (id) => document.getElementById(id);
@@ -27,9 +28,16 @@ const PARTIAL_INTERVAL = 120;
 /** The progress bar and text are updated at most this often (ms). */
 const PROGRESS_INTERVAL = 100;
 
-/** The engine's settings of a state's map: the exact integrator, which takes no time step. */
+/**
+ * The engine's run of a state's map: the model of the main run, by the exact integrator
+ * whatever the integrator select says (as the curves are): some 60 µs a cell, where Newmark's
+ * method would take a hundred times that.
+ */
+export const mapRun = (s) => ({ ...mainRun(s), method: 'exact' });
+
+/** The engine's settings of a state's map. */
 export function mapSettings(s) {
-  return { ...settingsOf(s, { mainThread: false }), method: 'exact', dt: null };
+  return settingsOf(s, { mainThread: false, run: mapRun(s) });
 }
 
 const FIELD_WORDS = { min: 'from', max: 'to', points: 'points' };
@@ -173,7 +181,8 @@ export class MapPanel {
     const [x, y] = [mapAxis(s['map-x']), mapAxis(s['map-y'])];
     const fixed = s['map-x'] === 'omega' || s['map-y'] === 'omega' ? '' : ` at ω = ${fmt(s.omega)}`;
     const best = s.f2 < 0 || s['map-x'] === 'f2' || s['map-y'] === 'f2' ? ' (for η and A_n under a load f₂ < 0, the most negative: the most work done against the load)' : '';
-    $('map-info').textContent = `Every cell is the steady state of the ${modelNames(s)[0]}, by the exact integrator${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
+    const run = mapRun(s);
+    $('map-info').textContent = `Every cell is the steady state of the ${runName(run.model, run.method)}${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
   }
 
   /**
@@ -413,7 +422,7 @@ export class MapPanel {
     const params = paramsOf(s);
     const settings = mapSettings(s);
     const spec = specOf(s);
-    return { params, settings, omega: s.omega, spec, key: mapKey(params, s.omega, settings, spec), label: { hash: encodeHash(s), names: modelNames(s) } };
+    return { params, settings, omega: s.omega, spec, key: mapKey(params, s.omega, settings, spec), label: { hash: encodeHash(s), name: runName(settings.model, settings.method) } };
   }
 
   /**
@@ -488,8 +497,8 @@ export class MapPanel {
   exportCsv() {
     const m = this.drawn?.map;
     if (!m || !(m.stage === 'refined' || m.stage === 'coarse')) return;
-    const { hash, names } = m.label;
-    const grid = `${m.nx} x ${m.ny} cells, ${m.stage} map${m.stage === 'coarse' ? ' (the refined map was still being computed)' : ''}; exact integrator, ${names[0]}`;
+    const { hash, name } = m.label;
+    const grid = `${m.nx} x ${m.ny} cells, ${m.stage} map${m.stage === 'coarse' ? ' (the refined map was still being computed)' : ''}; ${name}`;
     const text = mapCsv(m, { header: ['vibromotor design map', `state ${hash}`, grid] });
     download('vibromotor-map.csv', new Blob([text], { type: 'text/csv' }));
   }
