@@ -31,7 +31,7 @@ run_invariants() { node --test --test-reporter=spec tests/invariants.test.mjs; }
 run_unit() { node --test --test-reporter=spec tests/unit/; }
 run_clippy() {
   cargo clippy --all-targets -- -D warnings
-  # The bindings and charts compile only for wasm32, so the native pass above never sees them.
+  # The bindings and the canvas backend compile only for wasm32: the native pass never sees them.
   cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
 }
 run_cargo() { cargo test --workspace; }

@@ -26,22 +26,39 @@ const code = (text) => text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm
 
 const WEB = ['crate/src/wasm/', 'crate/src/charts/'];
 
+/** The crates of the browser, which only the bindings and the canvas backend may use. */
+const BROWSER_CRATES = ['wasm_bindgen', 'js_sys', 'web_sys', 'plotters_canvas', 'serde_wasm_bindgen', 'console_error_panic_hook'];
+
+/** The browser crates a Rust source (comments ignored) names. */
+const browserCrates = (src) => BROWSER_CRATES.filter((c) => new RegExp(`\\b${c}\\b`).test(code(src)));
+
 test('the physics modules never import wasm-bindgen, js-sys, web-sys or plotters', () => {
   const physics = rustFiles('crate/src').filter((p) => !WEB.some((w) => p.startsWith(w)) && !p.startsWith('crate/src/bin/'));
   assert.ok(physics.length >= 8, `found only ${physics.length} physics modules`);
   for (const p of physics) {
     const src = code(read(p));
-    for (const web of ['wasm_bindgen', 'js_sys', 'web_sys', 'plotters', 'serde_wasm_bindgen', 'console_error_panic_hook']) {
+    for (const web of [...BROWSER_CRATES, 'plotters', 'plotters_backend']) {
       assert.ok(!new RegExp(`\\b${web}\\b`).test(src), `${p} uses ${web}`);
     }
   }
 });
 
-test('the web modules are compiled only for wasm32', () => {
+test('the bindings and the canvas backend are compiled only for wasm32', () => {
   const lib = code(read('crate/src/lib.rs'));
-  for (const m of ['wasm', 'charts']) {
-    assert.match(lib, new RegExp(`#\\[cfg\\(target_arch = "wasm32"\\)\\]\\s*pub mod ${m};`), `lib.rs: mod ${m} without the wasm32 gate`);
+  assert.match(lib, /#\[cfg\(target_arch = "wasm32"\)\]\s*pub mod wasm;/, 'lib.rs: mod wasm without the wasm32 gate');
+  const charts = code(read('crate/src/charts/mod.rs'));
+  assert.match(charts, /#\[cfg\(target_arch = "wasm32"\)\]\s*mod backend;/, 'charts/mod.rs: mod backend without the wasm32 gate');
+});
+
+test('the charts use no browser crate but in their wasm-only canvas backend', () => {
+  const charts = rustFiles('crate/src/charts');
+  assert.ok(charts.length >= 8, `found only ${charts.length} chart files`);
+  assert.ok(browserCrates(read('crate/src/charts/backend.rs')).length > 0, 'the canvas backend names no browser crate: the check is broken');
+  for (const p of charts.filter((f) => f !== 'crate/src/charts/backend.rs')) {
+    assert.deepEqual(browserCrates(read(p)), [], `${p} uses the browser`);
   }
+  // The check sees a use, and not a mention in a comment.
+  assert.deepEqual(browserCrates('use web_sys::HtmlCanvasElement;\n// wasm_bindgen'), ['web_sys']);
 });
 
 test('JavaScript owns the render loop: no Rust code schedules frames or timers', () => {
@@ -150,6 +167,8 @@ test('no two source files of the engine depend on each other, directly or round 
       if (file.startsWith('model/')) assert.ok(dep.startsWith('model/') || dep === 'math.rs', `${file} → ${dep}`);
       if (file.startsWith('integrators/')) assert.ok(!dep.startsWith('analysis/'), `${file} → ${dep}`);
       if (!WEB.some((w) => `crate/src/${file}`.startsWith(w))) assert.ok(!WEB.some((w) => `crate/src/${dep}`.startsWith(w)), `${file} → ${dep}`);
+      // The charts sit below the bindings: drawn by them, never calling them.
+      if (file.startsWith('charts/')) assert.ok(!dep.startsWith('wasm/'), `${file} → ${dep}`);
     }
   }
 });

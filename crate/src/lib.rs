@@ -10,11 +10,11 @@
 //!
 //! The layers: `model` (parameters, settings, errors), `integrators` (one interface, the
 //! penalty model by Newmark's method, the ideal clutch), `analysis` (steady state,
-//! characteristics, histories, sweeps). The physics knows nothing of the web; the WebAssembly
-//! bindings and the charts live in `wasm` and `charts`, compiled for wasm32 only.
+//! characteristics, histories, sweeps). The physics knows nothing of the web or of drawing; the
+//! WebAssembly bindings live in `wasm` (wasm32 only), the charts in `charts`, generic over
+//! plotters' backends: the page's canvas on wasm32, SVG natively (the CLI's `figures`).
 
 mod analysis;
-#[cfg(target_arch = "wasm32")]
 pub mod charts;
 mod integrators;
 pub mod known;

@@ -1,5 +1,6 @@
-//! The drawing backend: plotters-canvas, with texts measured by the canvas (and cached) and
-//! lines batched.
+//! The drawing backend of the page (wasm32 only, the one chart file that knows of the web):
+//! plotters-canvas, with texts measured by the canvas (and cached), lines batched and bitmaps
+//! put as one image; and the [`Theme`] of a canvas.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -9,8 +10,33 @@ use plotters_backend::{
     BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind,
 };
 use plotters_canvas::CanvasBackend;
-use wasm_bindgen::{JsCast, JsValue};
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use wasm_bindgen::{Clamped, JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
+
+use super::Theme;
+
+impl Theme {
+    /// The theme for a canvas: the window's devicePixelRatio, which the page multiplies the CSS
+    /// size by to size the pixel buffer (1 for a canvas not in a document, as in tests that draw
+    /// on a detached canvas).
+    ///
+    /// Why not the pixel width over `clientWidth`: reading the layout in the middle of a frame
+    /// forces the browser to recompute the styles and layout of the whole page then and there,
+    /// after every change the frame made so far.
+    pub fn for_canvas(canvas: &HtmlCanvasElement) -> Self {
+        let ratio = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
+        let scale = if canvas.is_connected() && ratio > 0.0 {
+            ratio
+        } else {
+            1.0
+        };
+        let css = f64::from(canvas.width()) / scale;
+        Self {
+            scale: scale.clamp(0.5, 4.0),
+            compact: canvas.is_connected() && css < 600.0,
+        }
+    }
+}
 
 /// Wraps a canvas in a plotters backend.
 pub fn backend(canvas: HtmlCanvasElement) -> Result<Canvas, JsValue> {
@@ -69,7 +95,38 @@ struct Strokes {
     paths: Vec<Vec<(f64, f64)>>,
 }
 
-type CanvasError = <CanvasBackend as DrawingBackend>::ErrorType;
+type InnerError = <CanvasBackend as DrawingBackend>::ErrorType;
+
+/// A failure of the canvas: plotters-canvas's, or of an image put on it, in words.
+#[derive(Debug)]
+pub struct CanvasError(String);
+
+impl std::fmt::Display for CanvasError {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for CanvasError {}
+
+/// plotters-canvas's error as this backend's: its own type cannot be made outside its crate,
+/// and [`Canvas::blit_bitmap`] needs to report the canvas' refusals too. (Not inlined: it
+/// follows every drawing call.)
+#[inline(never)]
+fn relabel(e: DrawingErrorKind<InnerError>) -> DrawingErrorKind<CanvasError> {
+    match e {
+        DrawingErrorKind::DrawingError(e) => {
+            DrawingErrorKind::DrawingError(CanvasError(e.to_string()))
+        }
+        DrawingErrorKind::FontError(e) => DrawingErrorKind::FontError(e),
+    }
+}
+
+/// A refusal of the canvas (a JavaScript exception) as this backend's error.
+fn refused(e: JsValue) -> DrawingErrorKind<CanvasError> {
+    let text = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+    DrawingErrorKind::DrawingError(CanvasError(text))
+}
 
 impl Canvas {
     /// Collects a line of `style` (`false` when it is translucent, which is drawn at once).
@@ -172,12 +229,12 @@ impl DrawingBackend for Canvas {
     }
 
     fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
-        self.inner.ensure_prepared()
+        self.inner.ensure_prepared().map_err(relabel)
     }
 
     fn present(&mut self) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.present()
+        self.inner.present().map_err(relabel)
     }
 
     fn draw_pixel(
@@ -186,7 +243,7 @@ impl DrawingBackend for Canvas {
         color: BackendColor,
     ) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.draw_pixel(point, color)
+        self.inner.draw_pixel(point, color).map_err(relabel)
     }
 
     fn draw_line<S: BackendStyle>(
@@ -199,7 +256,7 @@ impl DrawingBackend for Canvas {
             return Ok(());
         }
         self.stroke();
-        self.inner.draw_line(from, to, style)
+        self.inner.draw_line(from, to, style).map_err(relabel)
     }
 
     fn draw_rect<S: BackendStyle>(
@@ -210,7 +267,9 @@ impl DrawingBackend for Canvas {
         fill: bool,
     ) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+        self.inner
+            .draw_rect(upper_left, bottom_right, style, fill)
+            .map_err(relabel)
     }
 
     fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
@@ -231,6 +290,7 @@ impl DrawingBackend for Canvas {
         self.stroke();
         self.inner
             .draw_path(path.into_iter().map(|(x, y)| (x as i32, y as i32)), style)
+            .map_err(relabel)
     }
 
     fn draw_circle<S: BackendStyle>(
@@ -241,7 +301,9 @@ impl DrawingBackend for Canvas {
         fill: bool,
     ) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.draw_circle(center, radius, style, fill)
+        self.inner
+            .draw_circle(center, radius, style, fill)
+            .map_err(relabel)
     }
 
     fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
@@ -250,7 +312,7 @@ impl DrawingBackend for Canvas {
         style: &S,
     ) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.fill_polygon(vert, style)
+        self.inner.fill_polygon(vert, style).map_err(relabel)
     }
 
     fn draw_text<S: BackendTextStyle>(
@@ -260,7 +322,31 @@ impl DrawingBackend for Canvas {
         pos: BackendCoord,
     ) -> Result<(), DrawingErrorKind<CanvasError>> {
         self.stroke();
-        self.inner.draw_text(text, style, pos)
+        self.inner.draw_text(text, style, pos).map_err(relabel)
+    }
+
+    /// Puts an RGB bitmap (plotters' format) on the canvas as one image, where plotters would
+    /// draw it pixel by pixel: a design map's cells are a few hundred thousand pixels.
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        (w, h): (u32, u32),
+        src: &[u8],
+    ) -> Result<(), DrawingErrorKind<CanvasError>> {
+        self.stroke();
+        let pixels = (w as usize) * (h as usize);
+        if pixels == 0 {
+            return Ok(());
+        }
+        let mut rgba = Vec::with_capacity(pixels * 4);
+        for p in src.chunks_exact(3).take(pixels) {
+            rgba.extend_from_slice(&[p[0], p[1], p[2], 255]);
+        }
+        let image =
+            ImageData::new_with_u8_clamped_array_and_sh(Clamped(&rgba), w, h).map_err(refused)?;
+        self.context
+            .put_image_data(&image, f64::from(pos.0), f64::from(pos.1))
+            .map_err(refused)
     }
 
     fn estimate_text_size<S: BackendTextStyle>(

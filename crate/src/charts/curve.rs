@@ -2,13 +2,11 @@
 //! current ω and its value printed.
 
 use plotters::prelude::*;
-use wasm_bindgen::JsValue;
-use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, draw_note, finite_runs, fitting, js_err, padded_range,
-    shortened, simplify, value, Axis, Chart, Corner, PixelMap, Theme, MARKER, OVERLAY, PRIMARY,
-    TOLERANCE,
+    draw_legend, draw_mesh, draw_note, failed, finite_runs, fitting, padded_range, shortened,
+    simplify, value, Area, Axis, Chart, ChartError, Corner, PixelMap, Theme, MARKER, OVERLAY,
+    PRIMARY, TOLERANCE,
 };
 
 /// The size of the marker's note (CSS pixels); the curves keep headroom for its lines.
@@ -30,13 +28,13 @@ pub enum Kind {
 impl Kind {
     /// Parses the names the page uses: "mean_v2", "a_n", "a_v", "eta" (the Characteristics
     /// field names).
-    pub fn parse(name: &str) -> Result<Self, JsValue> {
+    pub fn parse(name: &str) -> Result<Self, ChartError> {
         match name {
             "mean_v2" => Ok(Self::MeanV2),
             "a_n" => Ok(Self::An),
             "a_v" => Ok(Self::Av),
             "eta" => Ok(Self::Eta),
-            other => Err(JsValue::from_str(&format!(
+            other => Err(ChartError(format!(
                 "unknown curve kind {other:?}; expected mean_v2, a_n, a_v or eta"
             ))),
         }
@@ -80,11 +78,13 @@ pub struct Curve<'a> {
     pub marker: Option<(f64, f64, Option<f64>)>,
 }
 
-/// Draws one characteristic curve on `canvas`.
-pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
-    let theme = Theme::for_canvas(&canvas);
-    let root = backend(canvas)?.into_drawing_area();
-    root.fill(&WHITE).map_err(js_err)?;
+/// Draws one characteristic curve on `root` (a canvas, or a handout's page).
+pub fn draw<DB: DrawingBackend>(
+    root: &Area<DB>,
+    theme: &Theme,
+    curve: &Curve,
+) -> Result<(), ChartError> {
+    root.fill(&WHITE).map_err(failed)?;
     let finite = |v: &f64| v.is_finite() && *v > 0.0;
     let mut lo = curve
         .omegas
@@ -129,9 +129,9 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
             y1 += (y1 - y0) * note / (plot - note);
         }
     }
-    let mut builder = ChartBuilder::on(&root);
+    let mut builder = ChartBuilder::on(root);
     let caption = fitting(
-        &root,
+        root,
         &shortened(curve.kind.title()),
         &theme.font(title),
         theme.px(margin),
@@ -146,19 +146,18 @@ pub fn draw(canvas: HtmlCanvasElement, curve: &Curve) -> Result<(), JsValue> {
     } else {
         Axis::linear(lo..hi)
     };
-    let cc = builder.build_cartesian_2d(axis, y0..y1).map_err(js_err)?;
-    draw_on(cc, curve, theme, (lo, hi))?;
-    root.present().map_err(js_err)
+    let cc = builder.build_cartesian_2d(axis, y0..y1).map_err(failed)?;
+    draw_on(cc, curve, *theme, (lo, hi))
 }
 
 /// Draws the mesh, the curves and the marker into a chart whose ω axis is linear or
 /// logarithmic.
-fn draw_on(
-    mut cc: Chart<'_>,
+fn draw_on<DB: DrawingBackend>(
+    mut cc: Chart<'_, DB>,
     curve: &Curve,
     theme: Theme,
     (lo, hi): (f64, f64),
-) -> Result<(), JsValue> {
+) -> Result<(), ChartError> {
     let (y0, y1) = (cc.y_range().start, cc.y_range().end);
     draw_mesh(
         &mut cc,
@@ -177,13 +176,13 @@ fn draw_on(
     for run in finite_runs(curve.omegas, curve.values) {
         let run = simplify(run, |p| map.px(p), TOLERANCE);
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(theme.px(2.5))))
-            .map_err(js_err)?;
+            .map_err(failed)?;
     }
     if let Some((o, _, _)) = curve.overlay {
         for run in finite_runs(curve.omegas, o) {
             let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(theme.px(1.5))))
-                .map_err(js_err)?;
+                .map_err(failed)?;
         }
     }
     if let Some((w, v, o)) = curve.marker {
@@ -192,7 +191,7 @@ fn draw_on(
                 [(w, y0), (w, y1)],
                 MARKER.mix(0.6).stroke_width(theme.px(1.5)),
             )))
-            .map_err(js_err)?;
+            .map_err(failed)?;
             let dot = theme.px(5.0);
             let points = std::iter::once((v, PRIMARY)).chain(o.map(|o| (o, OVERLAY)));
             cc.draw_series(
@@ -200,7 +199,7 @@ fn draw_on(
                     .filter(|(y, _)| y.is_finite())
                     .map(|(y, c)| Circle::new((w, y), dot, c.filled())),
             )
-            .map_err(js_err)?;
+            .map_err(failed)?;
         }
         // The current values, in the top-left corner of the plot area; the overlaid model's
         // on a line of its own, so that the small charts need not cut it off.

@@ -2,13 +2,24 @@
 //! in which the coupling is engaged shaded, and optionally a second model's curve overlaid.
 
 use plotters::prelude::*;
-use wasm_bindgen::JsValue;
-use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_mesh, finite_runs, fitting, js_err, padded_range, shortened, simplify, Axis,
-    PixelMap, Theme, ENGAGED, OVERLAY, PRIMARY, TOLERANCE,
+    draw_mesh, failed, finite_runs, fitting, padded_range, shortened, simplify, Area, Axis,
+    ChartError, PixelMap, Theme, ENGAGED, OVERLAY, PRIMARY, TOLERANCE,
 };
+
+/// The five quantities of the paper's Fig. 1–2 in its order a)–e): each chart's caption, which
+/// says what the symbol means, and its y-axis label.
+pub const QUANTITIES: [(&str, &str); 5] = [
+    ("u1 — displacement of mass 1 (the vibrating mass)", "u1"),
+    ("u2 — displacement of mass 2 (the translating mass)", "u2"),
+    ("du1/dt — velocity of mass 1", "du1/dt"),
+    ("du2/dt — velocity of mass 2", "du2/dt"),
+    (
+        "du1/dt − du2/dt — relative velocity (shaded: coupling engaged)",
+        "du1/dt − du2/dt",
+    ),
+];
 
 /// A series sampled at times `t`.
 #[derive(Debug, Clone, Copy)]
@@ -68,13 +79,16 @@ fn engaged_intervals(
     out
 }
 
-/// Draws one time-history chart on `canvas`; returns the plotting area's horizontal extent in
-/// device pixels, [left, right), where t runs from the window's start to its end, so the page
-/// can place a playback cursor over the chart without redrawing it.
-pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), JsValue> {
-    let theme = Theme::for_canvas(&canvas);
-    let root = backend(canvas)?.into_drawing_area();
-    root.fill(&WHITE).map_err(js_err)?;
+/// Draws one time-history chart on `root` (a canvas, or a panel of a handout's page); returns
+/// the plotting area's horizontal extent in the backend's pixels, [left, right), where t runs
+/// from the window's start to its end, so the page can place a playback cursor over the chart
+/// without redrawing it.
+pub fn draw<DB: DrawingBackend>(
+    root: &Area<DB>,
+    theme: &Theme,
+    chart: &TimeChart,
+) -> Result<(i32, i32), ChartError> {
+    root.fill(&WHITE).map_err(failed)?;
     let (from, to) = chart.window;
     let (from, to) = if to > from {
         (from, to)
@@ -91,14 +105,14 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
     let (y0, y1) = padded_range(ys);
 
     let margin = theme.px(6.0);
-    let caption = fitting(&root, &shortened(chart.title), &theme.font(17.0), margin);
-    let mut cc = ChartBuilder::on(&root)
+    let caption = fitting(root, &shortened(chart.title), &theme.font(17.0), margin);
+    let mut cc = ChartBuilder::on(root)
         .margin(margin)
         .caption(caption, theme.font(17.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
         .build_cartesian_2d(Axis::linear(from..to), y0..y1)
-        .map_err(js_err)?;
+        .map_err(failed)?;
 
     // The shading goes first so the curves stay on top of it.
     let shade = ENGAGED.mix(0.22).filled();
@@ -107,11 +121,11 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
             .into_iter()
             .map(|(a, b)| Rectangle::new([(a.max(from), y0), (b.min(to), y1)], shade)),
     )
-    .map_err(js_err)?;
+    .map_err(failed)?;
 
     draw_mesh(
         &mut cc,
-        &theme,
+        theme,
         ("t", chart.y_desc),
         (8, 5),
         (to - from, y1 - y0),
@@ -129,16 +143,15 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &TimeChart) -> Result<(i32, i32), 
     for run in finite_runs(&p.t[pr.clone()], &p.y[pr]) {
         let run = simplify(run, |p| map.px(p), TOLERANCE);
         cc.draw_series(LineSeries::new(run, PRIMARY.stroke_width(wide)))
-            .map_err(js_err)?;
+            .map_err(failed)?;
     }
     if let (Some(o), Some(r)) = (chart.overlay, or) {
         for run in finite_runs(&o.t[r.clone()], &o.y[r]) {
             let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(run, OVERLAY.stroke_width(narrow)))
-                .map_err(js_err)?;
+                .map_err(failed)?;
         }
     }
     let (x, _) = cc.plotting_area().get_pixel_range();
-    root.present().map_err(js_err)?;
     Ok((x.start, x.end))
 }

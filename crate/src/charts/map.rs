@@ -1,17 +1,18 @@
 //! A design map: one characteristic over a grid of two parameters, as colour, with a colour bar,
 //! optional contour lines, the current state and the best cell marked.
 //!
-//! The cells are painted as one image (a cell per block of pixels, put on the canvas at once)
-//! and the axes, ticks and texts drawn with plotters' drawing primitives over it. The axes are
-//! laid out here rather than by plotters' chart builder because a chart with two run-time
-//! axes would compile all of plotters' chart code once more into the .wasm.
+//! The cells are painted as one image (a cell per block of pixels, put on the canvas at once by
+//! the backend's `blit_bitmap`) and the axes, ticks and texts drawn with plotters' drawing
+//! primitives over it. The axes are laid out here rather than by plotters' chart builder
+//! because a chart with two run-time axes would compile all of plotters' chart code once more
+//! into the .wasm.
 
+use plotters::element::{Drawable, PointCollection};
 use plotters::prelude::*;
-use wasm_bindgen::{Clamped, JsCast, JsValue};
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
+use plotters_backend::{BackendCoord, DrawingErrorKind};
 
 use super::colormap::Scale;
-use super::{backend, draw_note, fitting, js_err, tick_in, Axis, Theme, INK};
+use super::{draw_note, failed, fitting, tick_in, Area, Axis, ChartError, Theme, INK};
 
 /// Everything a map shows.
 #[derive(Debug, Clone)]
@@ -65,24 +66,53 @@ fn edges(values: &[f64], log: bool) -> Axis {
     }
 }
 
-/// Draws the map and returns where its cells are.
-pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsValue> {
+/// An RGB image of `size` pixels with its top left at `at`: drawn by the backend in one piece
+/// (`blit_bitmap`; on the page's canvas one `putImageData`).
+struct Image {
+    at: BackendCoord,
+    size: (u32, u32),
+    rgb: Vec<u8>,
+}
+
+impl<'a> PointCollection<'a, BackendCoord> for &'a Image {
+    type Point = &'a BackendCoord;
+    type IntoIter = std::iter::Once<&'a BackendCoord>;
+    fn point_iter(self) -> Self::IntoIter {
+        std::iter::once(&self.at)
+    }
+}
+
+impl<DB: DrawingBackend> Drawable<DB> for Image {
+    fn draw<I: Iterator<Item = BackendCoord>>(
+        &self,
+        mut points: I,
+        backend: &mut DB,
+        _: (u32, u32),
+    ) -> Result<(), DrawingErrorKind<DB::ErrorType>> {
+        match points.next() {
+            Some(at) => backend.blit_bitmap(at, self.size, &self.rgb),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Draws the map on `root` and returns where its cells are.
+pub fn draw<DB: DrawingBackend>(
+    root: &Area<DB>,
+    theme: &Theme,
+    chart: &MapChart,
+) -> Result<Placed, ChartError> {
     let (nx, ny) = (chart.x.len(), chart.y.len());
     if nx == 0 || ny == 0 || chart.values.len() != nx * ny {
-        return Err(JsValue::from_str(&format!(
+        return Err(ChartError(format!(
             "a map of {nx} × {ny} cells needs {} values, got {}",
             nx * ny,
             chart.values.len()
         )));
     }
-    let theme = Theme::for_canvas(&canvas);
-    let context: CanvasRenderingContext2d = canvas
-        .get_context("2d")?
-        .ok_or_else(|| JsValue::from_str("the canvas has no 2D context"))?
-        .dyn_into()?;
-    let (width, height) = (canvas.width() as i32, canvas.height() as i32);
-    let root = backend(canvas)?.into_drawing_area();
-    root.fill(&WHITE).map_err(js_err)?;
+    let (width, height) = root.dim_in_pixel();
+    let (width, height) = (width as i32, height as i32);
+    root.fill(&WHITE).map_err(failed)?;
     let px = |css: f64| theme.px(css) as i32;
     let place = Placed {
         left: px(72.0),
@@ -91,13 +121,13 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
         bottom: height - px(52.0),
     };
     if place.right - place.left < 20 || place.bottom - place.top < 20 {
-        return Err(JsValue::from_str("the canvas is too small for a map"));
+        return Err(ChartError("the canvas is too small for a map".into()));
     }
     let scale = Scale::for_values(chart.values);
     let (w, h) = (place.right - place.left, place.bottom - place.top);
 
     // The cells, as one image.
-    let mut pixels = vec![0u8; (w * h * 4) as usize];
+    let mut pixels = vec![0u8; (w * h * 3) as usize];
     for py in 0..h {
         let j = ny
             - 1
@@ -109,38 +139,45 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
                 .floor()
                 .min(nx as f64 - 1.0) as usize;
             let [r, g, b] = scale.colour(chart.values[j * nx + i]);
-            let at = ((py * w + qx) * 4) as usize;
-            pixels[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+            let at = ((py * w + qx) * 3) as usize;
+            pixels[at..at + 3].copy_from_slice(&[r, g, b]);
         }
     }
-    let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(&pixels), w as u32, h as u32)?;
-    context.put_image_data(&image, f64::from(place.left), f64::from(place.top))?;
+    root.draw(&Image {
+        at: (place.left, place.top),
+        size: (w as u32, h as u32),
+        rgb: pixels,
+    })
+    .map_err(failed)?;
 
     // The colour bar, likewise.
     let bar = (place.right + px(14.0), place.right + px(30.0));
     let bar_w = bar.1 - bar.0;
-    let mut strip = vec![0u8; (bar_w * h * 4) as usize];
+    let mut strip = vec![0u8; (bar_w * h * 3) as usize];
     for py in 0..h {
         let v = scale.hi - (py as f64 + 0.5) / h as f64 * (scale.hi - scale.lo);
         let [r, g, b] = scale.colour(v);
         for qx in 0..bar_w {
-            let at = ((py * bar_w + qx) * 4) as usize;
-            strip[at..at + 4].copy_from_slice(&[r, g, b, 255]);
+            let at = ((py * bar_w + qx) * 3) as usize;
+            strip[at..at + 3].copy_from_slice(&[r, g, b]);
         }
     }
-    let image =
-        ImageData::new_with_u8_clamped_array_and_sh(Clamped(&strip), bar_w as u32, h as u32)?;
-    context.put_image_data(&image, f64::from(bar.0), f64::from(place.top))?;
+    root.draw(&Image {
+        at: (bar.0, place.top),
+        size: (bar_w as u32, h as u32),
+        rgb: strip,
+    })
+    .map_err(failed)?;
 
     let font = theme.font(13.0);
     let ink = ShapeStyle::from(&INK).stroke_width(theme.px(1.0));
     let frame = [(place.left, place.top), (place.right, place.bottom)];
-    root.draw(&Rectangle::new(frame, ink)).map_err(js_err)?;
+    root.draw(&Rectangle::new(frame, ink)).map_err(failed)?;
     root.draw(&Rectangle::new(
         [(bar.0, place.top), (bar.1, place.bottom)],
         ink,
     ))
-    .map_err(js_err)?;
+    .map_err(failed)?;
 
     // Ticks and labels of both axes and of the bar.
     let (x_axis, y_axis) = (edges(chart.x, chart.x_log), edges(chart.y, chart.y_log));
@@ -153,15 +190,15 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
             [(x, place.bottom), (x, place.bottom + tick)],
             ink,
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
         let label = tick_in(v, x_span);
-        let (tw, _) = root.estimate_text_size(&label, &font).map_err(js_err)?;
+        let (tw, _) = root.estimate_text_size(&label, &font).map_err(failed)?;
         root.draw(&Text::new(
             label,
             (x - tw as i32 / 2, place.bottom + tick + px(3.0)),
             &font,
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     }
     for v in y_axis.key_points(6usize) {
         let y = y_axis.map(&v, (place.bottom, place.top));
@@ -169,60 +206,60 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
             [(place.left - tick, y), (place.left, y)],
             ink,
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
         let label = tick_in(v, y_span);
-        let (tw, th) = root.estimate_text_size(&label, &font).map_err(js_err)?;
+        let (tw, th) = root.estimate_text_size(&label, &font).map_err(failed)?;
         let at = (place.left - tick - px(4.0) - tw as i32, y - th as i32 / 2);
-        root.draw(&Text::new(label, at, &font)).map_err(js_err)?;
+        root.draw(&Text::new(label, at, &font)).map_err(failed)?;
     }
     let bar_axis = Axis::linear(scale.lo..scale.hi);
     let levels = bar_axis.key_points(6usize);
     for v in &levels {
         let y = bar_axis.map(v, (place.bottom, place.top));
         root.draw(&PathElement::new([(bar.1, y), (bar.1 + tick, y)], ink))
-            .map_err(js_err)?;
-        let (_, th) = root.estimate_text_size("0", &font).map_err(js_err)?;
+            .map_err(failed)?;
+        let (_, th) = root.estimate_text_size("0", &font).map_err(failed)?;
         let label = tick_in(*v, scale.hi - scale.lo);
         root.draw(&Text::new(
             label,
             (bar.1 + tick + px(3.0), y - th as i32 / 2),
             &font,
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     }
     let captions = theme.font(14.0);
     let (xw, _) = root
         .estimate_text_size(chart.x_desc, &captions)
-        .map_err(js_err)?;
+        .map_err(failed)?;
     let x_caption = (
         (place.left + place.right - xw as i32) / 2,
         height - px(20.0),
     );
     root.draw(&Text::new(chart.x_desc, x_caption, &captions))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     root.draw(&Text::new(
         chart.y_desc,
         (px(6.0), place.top - px(18.0)),
         &captions,
     ))
-    .map_err(js_err)?;
+    .map_err(failed)?;
     root.draw(&Text::new(
         chart.symbol,
         (bar.0 - px(4.0), place.top - px(18.0)),
         &captions,
     ))
-    .map_err(js_err)?;
+    .map_err(failed)?;
     let title_font = theme.font(16.0);
-    let title = fitting(&root, &[chart.title], &title_font, theme.px(8.0));
+    let title = fitting(root, &[chart.title], &title_font, theme.px(8.0));
     let (tw, _) = root
         .estimate_text_size(title, &title_font)
-        .map_err(js_err)?;
+        .map_err(failed)?;
     root.draw(&Text::new(
         title,
         ((width - tw as i32) / 2, px(8.0)),
         &title_font,
     ))
-    .map_err(js_err)?;
+    .map_err(failed)?;
 
     // Where a cell centre, or a point of the parameter plane, falls.
     let at_cell = |i: f64, j: f64| -> (i32, i32) {
@@ -236,7 +273,7 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
         for level in levels.iter().filter(|l| **l > scale.lo && **l < scale.hi) {
             for ((a, b), (c, d)) in contour(chart.values, nx, ny, *level) {
                 root.draw(&PathElement::new([at_cell(a, b), at_cell(c, d)], line))
-                    .map_err(js_err)?;
+                    .map_err(failed)?;
             }
         }
     }
@@ -255,13 +292,13 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
                 px(7.0),
                 ShapeStyle::from(&WHITE).stroke_width(theme.px(3.0)),
             ))
-            .map_err(js_err)?;
+            .map_err(failed)?;
             root.draw(&Circle::new(
                 point,
                 px(7.0),
                 ShapeStyle::from(&INK).stroke_width(theme.px(1.5)),
             ))
-            .map_err(js_err)?;
+            .map_err(failed)?;
         }
     }
     if let Some((k, words)) = &chart.best {
@@ -269,23 +306,22 @@ pub fn draw(canvas: HtmlCanvasElement, chart: &MapChart) -> Result<Placed, JsVal
         let r = px(7.0);
         let diamond = vec![(cx, cy - r), (cx + r, cy), (cx, cy + r), (cx - r, cy)];
         root.draw(&Polygon::new(diamond.clone(), WHITE.filled()))
-            .map_err(js_err)?;
+            .map_err(failed)?;
         let mut outline = diamond;
         outline.push((cx, cy - r));
         root.draw(&PathElement::new(
             outline,
             ShapeStyle::from(&INK).stroke_width(theme.px(1.5)),
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
         draw_note(
-            &root,
+            root,
             (place.left + px(6.0), place.top + px(6.0)),
             &font,
             std::slice::from_ref(words),
             px(4.0),
         )?;
     }
-    root.present().map_err(js_err)?;
     Ok(place)
 }
 

@@ -1,14 +1,18 @@
-//! Charts drawn with plotters on HTML canvases that the page hands over.
+//! Charts drawn with plotters, on whatever backend the caller hands over: the page's canvases
+//! (wasm32, [`backend`]) or an SVG document (native, [`svg`], for the CLI's `figures`).
 //!
 //! One module per chart kind: [`history`] (the paper's Fig. 1–2, one quantity against t),
-//! [`phase`] (u1 against du1/dt) and [`curve`] (a characteristic against ω, Fig. 3–6). They
-//! only draw: every number they show comes from the engine through the bindings.
+//! [`phase`] (u1 against du1/dt), [`curve`] (a characteristic against ω, Fig. 3–6) and [`map`]
+//! (a characteristic over two parameters). Each draws on a `DrawingArea` of any plotters
+//! `DrawingBackend`, so the browser's charts and the handouts are the same code; none of them
+//! knows of the web. They only draw: every number they show comes from the engine.
 //!
 //! The page sizes each canvas in device pixels (CSS size × devicePixelRatio), so the text and
-//! line sizes here are scaled by that ratio to stay readable on a projector and sharp on a
-//! high-density screen alike.
+//! line sizes here are given in CSS pixels and scaled by the [`Theme`] to stay readable on a
+//! projector and sharp on a high-density screen alike.
 
 mod axis;
+#[cfg(target_arch = "wasm32")]
 mod backend;
 pub mod colormap;
 pub mod curve;
@@ -16,89 +20,41 @@ pub mod history;
 pub mod map;
 pub mod phase;
 mod simplify;
+mod theme;
 
 pub use axis::Axis;
+#[cfg(target_arch = "wasm32")]
 pub use backend::{backend, Canvas};
 pub use simplify::{finite_runs, simplify, PixelMap, TOLERANCE};
+pub use theme::{Theme, ENGAGED, INK, MARKER, OVERLAY, PRIMARY};
 
 use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::RGBColor;
 use plotters_backend::BackendCoord;
-use wasm_bindgen::JsValue;
-use web_sys::HtmlCanvasElement;
 
-/// Colour of the primary series (the penalty model, or whichever model is selected).
-pub const PRIMARY: RGBColor = RGBColor(31, 97, 180);
-/// Colour of the overlaid ideal-clutch series.
-pub const OVERLAY: RGBColor = RGBColor(214, 96, 20);
-/// Colour of the shading that marks the intervals in which the coupling is engaged.
-pub const ENGAGED: RGBColor = RGBColor(60, 170, 90);
-/// Colour of the marker at the current ω and of highlighted parts of a series.
-pub const MARKER: RGBColor = RGBColor(200, 30, 60);
-/// Colour of axis labels and text.
-pub const INK: RGBColor = RGBColor(30, 30, 30);
+/// Why a chart could not be drawn, in words: the backend's failure or input that cannot be
+/// drawn (the bindings turn it into a JavaScript error, the CLI into its one-line message).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ChartError(pub String);
 
-/// Sizes derived from the canvas' pixel density, so fonts keep their CSS size.
-#[derive(Debug, Clone, Copy)]
-pub struct Theme {
-    /// Device pixels per CSS pixel.
-    pub scale: f64,
-    /// Whether the canvas is narrow (under 600 CSS pixels), so text is set a little smaller.
-    pub compact: bool,
-}
-
-impl Theme {
-    /// The theme for a canvas: the window's devicePixelRatio, which the page multiplies the CSS
-    /// size by to size the pixel buffer (1 for a canvas not in a document, as in tests that draw
-    /// on a detached canvas).
-    ///
-    /// Why not the pixel width over `clientWidth`: reading the layout in the middle of a frame
-    /// forces the browser to recompute the styles and layout of the whole page then and there,
-    /// after every change the frame made so far.
-    pub fn for_canvas(canvas: &HtmlCanvasElement) -> Self {
-        let ratio = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
-        let scale = if canvas.is_connected() && ratio > 0.0 {
-            ratio
-        } else {
-            1.0
-        };
-        let css = f64::from(canvas.width()) / scale;
-        Self {
-            scale: scale.clamp(0.5, 4.0),
-            compact: canvas.is_connected() && css < 600.0,
-        }
-    }
-
-    /// A length of `css` CSS pixels in device pixels.
-    pub fn px(&self, css: f64) -> u32 {
-        (css * self.scale).round().max(1.0) as u32
-    }
-
-    /// A font of `css` CSS pixels (15 % smaller on a narrow canvas).
-    ///
-    /// The family is given as `FontFamily::SansSerif`, not as the name "sans-serif": plotters
-    /// parses a name with `str::to_lowercase`, whose Unicode tables and code add 16 KB to the .wasm.
-    pub fn font(&self, css: f64) -> TextStyle<'static> {
-        let css = if self.compact { css * 0.85 } else { css };
-        (FontFamily::SansSerif, css * self.scale)
-            .into_font()
-            .color(&INK)
-    }
-}
+/// A drawing area of a backend, in the backend's own pixels.
+pub type Area<DB> = DrawingArea<DB, Shift>;
 
 /// A chart of every kind here: x on an [`Axis`], y linear.
-pub type Chart<'a> = ChartContext<'a, Canvas, Cartesian2d<Axis, RangedCoordf64>>;
+pub type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<Axis, RangedCoordf64>>;
 
 /// Draws the mesh every chart here shares: the axis captions, `labels` ticks per axis, tick
 /// labels with as many digits as the axis spans need, and light grid lines.
-pub fn draw_mesh(
-    cc: &mut Chart<'_>,
+pub fn draw_mesh<DB: DrawingBackend>(
+    cc: &mut Chart<'_, DB>,
     theme: &Theme,
     (x_desc, y_desc): (&str, &str),
     (x_labels, y_labels): (usize, usize),
     (x_span, y_span): (f64, f64),
-) -> Result<(), JsValue> {
+) -> Result<(), ChartError> {
     cc.configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
@@ -110,7 +66,7 @@ pub fn draw_mesh(
         .y_label_formatter(&|v| tick_in(*v, y_span))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
-        .map_err(js_err)
+        .map_err(failed)
 }
 
 /// Where a legend sits in the plotting area.
@@ -130,19 +86,19 @@ pub enum Corner {
 /// same. It is drawn here because plotters' version builds a default font from the name
 /// "sans-serif" on every call, which pulls in `str::to_lowercase` and its Unicode tables (16 KB)
 /// into the .wasm, and is compiled once per coordinate type.
-pub fn draw_legend(
-    area: &DrawingArea<Canvas, plotters::coord::Shift>,
+pub fn draw_legend<DB: DrawingBackend>(
+    area: &Area<DB>,
     corner: Corner,
     font: &TextStyle,
     entries: &[(&str, RGBColor)],
-) -> Result<(), JsValue> {
+) -> Result<(), ChartError> {
     const MARGIN: i32 = 10;
     const LEGEND_AREA: i32 = 30;
     let mut text = MultiLineText::<BackendCoord, &str>::new((0, 0), font);
     for (label, _) in entries {
         text.push_line(*label);
     }
-    let (w, h) = text.estimate_dimension().map_err(js_err)?;
+    let (w, h) = text.estimate_dimension().map_err(failed)?;
     let (w, h) = (w + LEGEND_AREA + 2 * MARGIN, h + 2 * MARGIN);
     let (area_w, area_h) = area.dim_in_pixel();
     let x = area_w as i32 - w - 5;
@@ -153,35 +109,36 @@ pub fn draw_legend(
     text.relocate((x + LEGEND_AREA + MARGIN, y + MARGIN));
     let corners = [(x, y), (x + w, y + h)];
     area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     area.draw(&Rectangle::new(corners, RGBColor(180, 180, 180)))
-        .map_err(js_err)?;
-    area.draw(&text).map_err(js_err)?;
-    let lines = text.compute_line_layout().map_err(js_err)?;
+        .map_err(failed)?;
+    area.draw(&text).map_err(failed)?;
+    let lines = text.compute_line_layout().map_err(failed)?;
     for (((_, y0), (_, y1)), (_, colour)) in lines.into_iter().zip(entries) {
         let (lx, ly) = (x + MARGIN, (y0 + y1) / 2);
         area.draw(&PathElement::new(
             [(lx, ly), (lx + 20, ly)],
             Color::stroke_width(colour, 3),
         ))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     }
     Ok(())
 }
 
 /// Draws `lines` of text with their top left at `(x, y)` of `area`, on a translucent white box
 /// `pad` pixels larger, so that a marker line or a curve beneath does not strike through them.
-pub fn draw_note(
-    area: &DrawingArea<Canvas, plotters::coord::Shift>,
+pub fn draw_note<DB: DrawingBackend>(
+    area: &Area<DB>,
     (x, y): (i32, i32),
     font: &TextStyle,
     lines: &[String],
     pad: i32,
-) -> Result<(), JsValue> {
-    // Measured by the backend (the canvas), in the font the lines are drawn in.
+) -> Result<(), ChartError> {
+    // Measured by the backend (the canvas, or the SVG's width table), in the font the lines
+    // are drawn in.
     let mut sizes = Vec::with_capacity(lines.len());
     for line in lines {
-        sizes.push(area.estimate_text_size(line, font).map_err(js_err)?);
+        sizes.push(area.estimate_text_size(line, font).map_err(failed)?);
     }
     let w = sizes.iter().map(|s| s.0).max().unwrap_or(0) as i32;
     let line_h = sizes.iter().map(|s| s.1).max().unwrap_or(0) as i32;
@@ -190,11 +147,11 @@ pub fn draw_note(
         (x + w + 2 * pad, y + line_h * lines.len() as i32 + 2 * pad),
     ];
     area.draw(&Rectangle::new(corners, WHITE.mix(0.8).filled()))
-        .map_err(js_err)?;
+        .map_err(failed)?;
     for (i, line) in lines.iter().enumerate() {
         let at = (x + pad, y + pad + i as i32 * line_h);
         area.draw(&Text::new(line.as_str(), at, font))
-            .map_err(js_err)?;
+            .map_err(failed)?;
     }
     Ok(())
 }
@@ -202,8 +159,8 @@ pub fn draw_note(
 /// The first of `captions` (longest first) that fits across `root` with `margin` pixels each
 /// side, else the last: a narrow canvas (a small window, a zoomed page) gets a shorter title
 /// rather than one cut off at both ends.
-pub fn fitting<'t>(
-    root: &DrawingArea<Canvas, plotters::coord::Shift>,
+pub fn fitting<'t, DB: DrawingBackend>(
+    root: &Area<DB>,
     captions: &[&'t str],
     font: &TextStyle,
     margin: u32,
@@ -229,9 +186,11 @@ pub fn shortened(title: &str) -> [&str; 3] {
     [title, plain, symbol]
 }
 
-/// Turns any drawing error into a readable JavaScript error.
-pub fn js_err<E: std::fmt::Display>(e: E) -> JsValue {
-    JsValue::from_str(&format!("drawing failed: {e}"))
+/// Turns any drawing error into a readable [`ChartError`]. (Not inlined: it is called after
+/// every drawing call, and its formatting would be copied to each.)
+#[inline(never)]
+pub fn failed<E: std::fmt::Display>(e: E) -> ChartError {
+    ChartError(format!("drawing failed: {e}"))
 }
 
 /// The finite (min, max) of values, widened so a flat or empty series still gets an axis, and

@@ -3,12 +3,10 @@
 //! from the transient. Where the engine gives no steady orbit, the run's last period stands in.
 
 use plotters::prelude::*;
-use wasm_bindgen::JsValue;
-use web_sys::HtmlCanvasElement;
 
 use super::{
-    backend, draw_legend, draw_mesh, finite_runs, fitting, js_err, padded_range, simplify, Axis,
-    Corner, PixelMap, Theme, OVERLAY, PRIMARY, TOLERANCE,
+    draw_legend, draw_mesh, failed, finite_runs, fitting, padded_range, simplify, Area, Axis,
+    ChartError, Corner, PixelMap, Theme, OVERLAY, PRIMARY, TOLERANCE,
 };
 
 /// One model's trajectory in the phase plane.
@@ -39,17 +37,16 @@ impl<'a> Orbit<'a> {
     }
 }
 
-/// Draws the phase portrait of `primary` (and `overlay`, when given) on `canvas`; `period` is
+/// Draws the phase portrait of `primary` (and `overlay`, when given) on `root`; `period` is
 /// the excitation period 2π/ω, used when an orbit has no steady period to show.
-pub fn draw(
-    canvas: HtmlCanvasElement,
+pub fn draw<DB: DrawingBackend>(
+    root: &Area<DB>,
+    theme: &Theme,
     primary: Orbit,
     overlay: Option<Orbit>,
     period: f64,
-) -> Result<(), JsValue> {
-    let theme = Theme::for_canvas(&canvas);
-    let root = backend(canvas)?.into_drawing_area();
-    root.fill(&WHITE).map_err(js_err)?;
+) -> Result<(), ChartError> {
+    root.fill(&WHITE).map_err(failed)?;
     let orbits: Vec<(Orbit, RGBColor)> = std::iter::once((primary, PRIMARY))
         .chain(overlay.map(|o| (o, OVERLAY)))
         .collect();
@@ -75,18 +72,18 @@ pub fn draw(
             "Phase portrait of mass 1",
         ]
     };
-    let caption = fitting(&root, captions, &theme.font(16.0), theme.px(6.0));
+    let caption = fitting(root, captions, &theme.font(16.0), theme.px(6.0));
 
-    let mut cc = ChartBuilder::on(&root)
+    let mut cc = ChartBuilder::on(root)
         .margin(theme.px(6.0))
         .caption(caption, theme.font(16.0))
         .x_label_area_size(theme.px(40.0))
         .y_label_area_size(theme.px(64.0))
         .build_cartesian_2d(Axis::linear(x0..x1), y0..y1)
-        .map_err(js_err)?;
+        .map_err(failed)?;
     draw_mesh(
         &mut cc,
-        &theme,
+        theme,
         ("u1 (displacement of mass 1)", "du1/dt (velocity of mass 1)"),
         (6, 6),
         (x1 - x0, y1 - y0),
@@ -106,7 +103,7 @@ pub fn draw(
                 run,
                 colour.mix(0.3).stroke_width(theme.px(1.0)),
             ))
-            .map_err(js_err)?;
+            .map_err(failed)?;
         }
     }
     // The legend names each model that has a bold line drawn, as plotters' series labels did.
@@ -120,7 +117,7 @@ pub fn draw(
         for run in finite_runs(u, v) {
             let run = simplify(run, |p| map.px(p), TOLERANCE);
             cc.draw_series(LineSeries::new(run, colour.stroke_width(bold)))
-                .map_err(js_err)?;
+                .map_err(failed)?;
             if first {
                 legend.push((orbit.name, colour));
             }
@@ -135,5 +132,5 @@ pub fn draw(
             &legend,
         )?;
     }
-    root.present().map_err(js_err)
+    Ok(())
 }

@@ -1,6 +1,8 @@
 //! The drawing methods of [`Simulator`]: they hand the latest results, which never leave
-//! Rust, and the canvases the page passes to the chart modules.
+//! Rust, and the canvases the page passes to the chart modules, each wrapped in the canvas
+//! backend with its theme; a chart's error comes back as a JavaScript error with its message.
 
+use plotters::prelude::*;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -8,17 +10,46 @@ use super::convert::{js_message, run_name};
 use super::map::read_spec;
 use super::Simulator;
 use crate::charts::curve::{self, Curve, Kind};
-use crate::charts::history::{self as time_chart, Series, TimeChart};
+use crate::charts::history::{self as time_chart, Series, TimeChart, QUANTITIES};
 use crate::charts::map::{self, MapChart};
 use crate::charts::phase::{self, Orbit};
-use crate::charts::value;
+use crate::charts::{backend, failed, value, Area, Canvas, ChartError, Theme};
 use crate::{Characteristics, History, Settings};
 
-/// One time-history panel: canvas, caption, axis label, values, overlaid values.
+/// A chart's error as the JavaScript value the page shows: its message, as a string (as the
+/// charts have always thrown).
+fn js_chart(e: ChartError) -> JsValue {
+    JsValue::from_str(&e.0)
+}
+
+/// Draws on `canvas` with `draw`, given the canvas as a drawing area and its theme, then
+/// presents the drawing.
+fn on_canvas<T>(
+    canvas: HtmlCanvasElement,
+    draw: impl FnOnce(&Area<Canvas>, &Theme) -> Result<T, ChartError>,
+) -> Result<T, JsValue> {
+    let (root, theme) = area_of(canvas)?;
+    let out = draw(&root, &theme).map_err(js_chart)?;
+    present(&root)?;
+    Ok(out)
+}
+
+/// A canvas as a drawing area, and its theme. (Apart from [`on_canvas`], which is compiled
+/// once per chart kind, so that this is compiled once.)
+fn area_of(canvas: HtmlCanvasElement) -> Result<(Area<Canvas>, Theme), JsValue> {
+    let theme = Theme::for_canvas(&canvas);
+    Ok((backend(canvas)?.into_drawing_area(), theme))
+}
+
+/// Presents a drawing on a canvas.
+fn present(root: &Area<Canvas>) -> Result<(), JsValue> {
+    root.present().map_err(|e| js_chart(failed(e)))
+}
+
+/// One time-history panel: canvas, (caption, axis label), values, overlaid values.
 type Panel<'a> = (
     HtmlCanvasElement,
-    &'a str,
-    &'a str,
+    (&'static str, &'static str),
     &'a [f64],
     Option<&'a [f64]>,
 );
@@ -49,60 +80,29 @@ impl Simulator {
         let rel =
             |h: &History| -> Vec<f64> { h.v1.iter().zip(&h.v2).map(|(a, b)| a - b).collect() };
         let (hw, ow) = (rel(h), o.map(rel));
+        let [u1_q, u2_q, v1_q, v2_q, w_q] = QUANTITIES;
         let charts: [Panel; 5] = [
-            (
-                u1,
-                "u1 — displacement of mass 1 (the vibrating mass)",
-                "u1",
-                &h.u1,
-                o.map(|o| &o.u1[..]),
-            ),
-            (
-                u2,
-                "u2 — displacement of mass 2 (the translating mass)",
-                "u2",
-                &h.u2,
-                o.map(|o| &o.u2[..]),
-            ),
-            (
-                v1,
-                "du1/dt — velocity of mass 1",
-                "du1/dt",
-                &h.v1,
-                o.map(|o| &o.v1[..]),
-            ),
-            (
-                v2,
-                "du2/dt — velocity of mass 2",
-                "du2/dt",
-                &h.v2,
-                o.map(|o| &o.v2[..]),
-            ),
-            (
-                w,
-                "du1/dt − du2/dt — relative velocity (shaded: coupling engaged)",
-                "du1/dt − du2/dt",
-                &hw,
-                ow.as_deref(),
-            ),
+            (u1, u1_q, &h.u1, o.map(|o| &o.u1[..])),
+            (u2, u2_q, &h.u2, o.map(|o| &o.u2[..])),
+            (v1, v1_q, &h.v1, o.map(|o| &o.v1[..])),
+            (v2, v2_q, &h.v2, o.map(|o| &o.v2[..])),
+            (w, w_q, &hw, ow.as_deref()),
         ];
         let mut extent = (0, 0);
-        for (canvas, title, y_desc, y, oy) in charts {
+        for (canvas, (title, y_desc), y, oy) in charts {
             let overlay = match (o, oy) {
                 (Some(o), Some(oy)) => Some(Series { t: &o.t, y: oy }),
                 _ => None,
             };
-            extent = time_chart::draw(
-                canvas,
-                &TimeChart {
-                    title,
-                    y_desc,
-                    primary: Series { t: &h.t, y },
-                    engaged: &h.engaged,
-                    overlay,
-                    window: (t_from, t_to),
-                },
-            )?;
+            let chart = TimeChart {
+                title,
+                y_desc,
+                primary: Series { t: &h.t, y },
+                engaged: &h.engaged,
+                overlay,
+                window: (t_from, t_to),
+            };
+            extent = on_canvas(canvas, |root, theme| time_chart::draw(root, theme, &chart))?;
         }
         Ok(vec![f64::from(extent.0), f64::from(extent.1)])
     }
@@ -130,7 +130,9 @@ impl Simulator {
             .as_ref()
             .map(|o| orbit(o, self.overlay_orbit.as_ref(), &self.overlay_settings()));
         let period = 2.0 * std::f64::consts::PI / self.omega;
-        phase::draw(canvas, primary, overlay, period)
+        on_canvas(canvas, |root, theme| {
+            phase::draw(root, theme, primary, overlay, period)
+        })
     }
 
     /// Draws one characteristic against ω: `kind` is "eta", "mean_v2", "a_n" or "a_v";
@@ -146,7 +148,7 @@ impl Simulator {
         overlay: &[f64],
         log_x: bool,
     ) -> Result<(), JsValue> {
-        let kind = Kind::parse(kind)?;
+        let kind = Kind::parse(kind).map_err(js_chart)?;
         let pick = |c: &Characteristics| match kind {
             Kind::MeanV2 => c.mean_v2,
             Kind::An => c.a_n,
@@ -167,17 +169,15 @@ impl Simulator {
                 run_name(&self.overlay_settings()),
             )
         });
-        curve::draw(
-            canvas,
-            &Curve {
-                kind,
-                omegas,
-                values,
-                overlay,
-                log_x,
-                marker,
-            },
-        )
+        let curve = Curve {
+            kind,
+            omegas,
+            values,
+            overlay,
+            log_x,
+            marker,
+        };
+        on_canvas(canvas, |root, theme| curve::draw(root, theme, &curve))
     }
 
     /// Draws a map of one characteristic (`quantity`: "eta", "mean_v2", "a_n" or "a_v") over
@@ -194,7 +194,7 @@ impl Simulator {
         contours: bool,
     ) -> Result<JsValue, JsValue> {
         let spec = read_spec(spec)?;
-        let kind = Kind::parse(quantity)?;
+        let kind = Kind::parse(quantity).map_err(js_chart)?;
         let (x, y) = (spec.x.values(), spec.y.values());
         let best = values
             .iter()
@@ -237,7 +237,7 @@ impl Simulator {
             )),
             best: words,
         };
-        let placed = map::draw(canvas, &chart)?;
+        let placed = on_canvas(canvas, |root, theme| map::draw(root, theme, &chart))?;
         let out = js_sys::Object::new();
         let set = |o: &js_sys::Object, k: &str, v: JsValue| js_sys::Reflect::set(o, &k.into(), &v);
         set(&out, "left", placed.left.into())?;
