@@ -43,11 +43,12 @@ test('the physics modules never import wasm-bindgen, js-sys, web-sys or plotters
   }
 });
 
-test('the bindings and the canvas backend are compiled only for wasm32', () => {
+test('the bindings and the canvas backend are compiled only for wasm32, the SVG backend only natively', () => {
   const lib = code(read('crate/src/lib.rs'));
   assert.match(lib, /#\[cfg\(target_arch = "wasm32"\)\]\s*pub mod wasm;/, 'lib.rs: mod wasm without the wasm32 gate');
   const charts = code(read('crate/src/charts/mod.rs'));
   assert.match(charts, /#\[cfg\(target_arch = "wasm32"\)\]\s*mod backend;/, 'charts/mod.rs: mod backend without the wasm32 gate');
+  assert.match(charts, /#\[cfg\(not\(target_arch = "wasm32"\)\)\]\s*pub mod svg;/, 'charts/mod.rs: mod svg without the native gate');
 });
 
 test('the charts use no browser crate but in their wasm-only canvas backend', () => {

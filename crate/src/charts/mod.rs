@@ -16,10 +16,14 @@ mod axis;
 mod backend;
 pub mod colormap;
 pub mod curve;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod figure;
 pub mod history;
 pub mod map;
 pub mod phase;
 mod simplify;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod svg;
 mod theme;
 
 pub use axis::Axis;
