@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 use vibromotor::{characteristics, history, map_row, Characteristics, Grid, Map, MapSpec};
 
+use super::figures::{self, Figures};
 use super::output::{self, Format};
 use super::system::{AxisArg, Refusal, System, Units};
 
@@ -93,6 +94,9 @@ enum Command {
         #[arg(long, value_enum, default_value = "csv")]
         format: Format,
     },
+    /// The paper's Fig. 1–6 as SVG files (fig1.svg … fig6.svg) in --out, at the paper's
+    /// parameters or those given; prints the files written.
+    Figures(Figures),
     /// Characteristics over a grid of ω (or of f in Hz with --units si).
     Sweep {
         #[arg(long, allow_negative_numbers = true)]
@@ -228,6 +232,7 @@ fn run_map(
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
+        Command::Figures(args) => Ok(figures::run(&args)?),
         Command::Map {
             x,
             x_min,
@@ -333,9 +338,19 @@ pub fn main() -> i32 {
                 let _ = e.print();
                 return 0;
             }
-            // One line naming the offending argument, without clap's usage footer.
+            // One line naming the offending argument, without clap's usage footer; where
+            // clap lists the arguments on the lines after (a missing required argument), they
+            // are joined to it.
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
+            let mut lines = text.lines();
+            let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+            if first.ends_with(':') {
+                let named: Vec<&str> = lines
+                    .take_while(|l| !l.trim().is_empty())
+                    .map(str::trim)
+                    .collect();
+                first = format!("{first} {}", named.join(", "));
+            }
             eprintln!("vibromotor: {}", first.trim_start_matches("error: "));
             return USAGE;
         }

@@ -6,11 +6,14 @@
 //! vibromotor sweep --omega-min 0.1 --omega-max 3 --points 120 [--log] [--format csv|json]
 //! vibromotor map --x omega --x-min 0.1 --x-max 3 --x-points 200 --y mu --y-min 0.2 --y-max 10
 //!     --y-points 200 --y-log [--method exact] [--format csv|json]
+//! vibromotor figures --out DIR [--mu 2 …] [--method newmark] [--omega-min 0.05 --omega-max 5]
 //! ```
 //! Invalid arguments print one line naming the parameter and exit with code 2.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod cli;
+#[cfg(not(target_arch = "wasm32"))]
+mod figures;
 #[cfg(not(target_arch = "wasm32"))]
 mod output;
 #[cfg(not(target_arch = "wasm32"))]

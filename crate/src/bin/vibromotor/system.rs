@@ -83,9 +83,10 @@ pub struct System {
     /// Coupling model.
     #[arg(long, value_enum, default_value = "penalty")]
     model: ModelArg,
-    /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision).
-    #[arg(long, value_enum, default_value = "newmark")]
-    method: MethodArg,
+    /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision)
+    /// [default: newmark; for figures: exact, as the page's curves]
+    #[arg(long, value_enum)]
+    method: Option<MethodArg>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -101,6 +102,21 @@ enum ModelArg {
 }
 
 impl System {
+    /// The first SI parameter flag given, if any (without its dashes).
+    pub fn si_flag(&self) -> Option<&'static str> {
+        let si = [
+            ("m1", self.m1),
+            ("m2", self.m2),
+            ("k", self.k),
+            ("c1", self.c1),
+            ("c2", self.c2),
+            ("clambda", self.clambda),
+            ("F0", self.force_amplitude),
+            ("F2", self.load),
+        ];
+        si.iter().find(|(_, v)| v.is_some()).map(|(n, _)| *n)
+    }
+
     /// Refuses flags of the other system than `--units` names.
     pub fn check_units(&self) -> Result<(), Refusal> {
         let paper = [
@@ -112,21 +128,11 @@ impl System {
             ("f2", self.f2),
             ("lambda", self.lambda),
         ];
-        let si = [
-            ("m1", self.m1),
-            ("m2", self.m2),
-            ("k", self.k),
-            ("c1", self.c1),
-            ("c2", self.c2),
-            ("clambda", self.clambda),
-            ("F0", self.force_amplitude),
-            ("F2", self.load),
-        ];
         let given = |flags: &[(&'static str, Option<f64>)]| {
             flags.iter().find(|(_, v)| v.is_some()).map(|(n, _)| *n)
         };
         match self.units {
-            Units::Paper => match given(&si) {
+            Units::Paper => match self.si_flag() {
                 Some(flag) => Err(format!("--{flag} is an SI flag: add --units si (and give the drive in SI throughout)")),
                 None => Ok(()),
             },
@@ -193,15 +199,21 @@ impl System {
         }
     }
 
-    /// The numerical settings.
+    /// The numerical settings, by Newmark's method unless `--method` says otherwise.
     pub fn settings(&self) -> Settings {
+        self.settings_or(Method::Newmark)
+    }
+
+    /// The numerical settings, by `method` unless `--method` says otherwise.
+    pub fn settings_or(&self, method: Method) -> Settings {
         let model = match self.model {
             ModelArg::Penalty => Model::Penalty,
             ModelArg::Clutch => Model::Clutch,
         };
         let method = match self.method {
-            MethodArg::Newmark => Method::Newmark,
-            MethodArg::Exact => Method::Exact,
+            Some(MethodArg::Newmark) => Method::Newmark,
+            Some(MethodArg::Exact) => Method::Exact,
+            None => method,
         };
         Settings {
             model,
