@@ -22,7 +22,7 @@
 //!   `--linear`). The characteristics are those of the steady period at each ω.
 //!
 //! The curves and histories are computed by the exact integrator by default (the page's
-//! choice for its curves: no time step, no chatter bound); `--method newmark` gives the
+//! default: no time step, no chatter bound); `--method newmark` gives the
 //! paper's own method. Every figure's header says the parameters and numerics it was drawn
 //! with, so a handout stands on its own.
 

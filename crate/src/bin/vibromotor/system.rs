@@ -84,7 +84,7 @@ pub struct System {
     #[arg(long, value_enum, default_value = "penalty")]
     model: ModelArg,
     /// Integration method: Newmark's (the paper's), or exact (dt-free, to machine precision)
-    /// [default: newmark; for figures: exact, as the page's curves]
+    /// [default: newmark; for figures: exact, the page's default]
     #[arg(long, value_enum)]
     method: Option<MethodArg>,
 }
