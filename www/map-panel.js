@@ -181,8 +181,8 @@ export class MapPanel {
     const [x, y] = [mapAxis(s['map-x']), mapAxis(s['map-y'])];
     const fixed = s['map-x'] === 'omega' || s['map-y'] === 'omega' ? '' : ` at ω = ${fmt(s.omega)}`;
     const best = s.f2 < 0 || s['map-x'] === 'f2' || s['map-y'] === 'f2' ? ' (for η and A_n under a load f₂ < 0, the most negative: the most work done against the load)' : '';
-    const run = mapRun(s);
-    $('map-info').textContent = `Every cell is the steady state of the ${runName(run.model, run.method)}${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
+    const model = mapRun(s).model === 'clutch' ? 'ideal clutch (λ → ∞)' : 'penalty model';
+    $('map-info').textContent = `Every cell is a steady state of the ${model}, by the exact integrator${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
   }
 
   /**

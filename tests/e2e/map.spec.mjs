@@ -135,6 +135,24 @@ test('a click sets the state to the cell, and the read-outs, curves and URL foll
   expectAgreement(await readouts(page), native(o2, { mu: m2 }));
 });
 
+test('with the exact integrator chosen, the read-outs after a click equal the clicked cell to 1e-9', async ({ page }) => {
+  // A cell is computed by continuation along its row, the read-outs by a lone call: the same
+  // steady state, to the steady-state tolerance.
+  await open(page, `${SMALL}&method=exact`);
+  await mapDone(page);
+  for (const [fx, fy] of [[0.3, 0.7], [0.8, 0.2]]) {
+    const cell = await hoverAt(page, fx, fy);
+    await page.mouse.down();
+    await page.mouse.up();
+    await expect.poll(() => page.evaluate(() => window.vibromotor.state.omega)).toBe(Number(cell.x));
+    await expect.poll(async () => (await readouts(page))['out-a-v']).toBeCloseTo(Number(cell.a_v), 9);
+    const shown = await readouts(page);
+    for (const [id, f] of [['out-mean-v2', 'mean_v2'], ['out-a-n', 'a_n'], ['out-a-v', 'a_v'], ['out-eta', 'eta']]) {
+      expect(close(shown[id], Number(cell[f]), 1e-9), `${id} = ${shown[id]}, the cell's ${f} = ${cell[f]}`).toBe(true);
+    }
+  }
+});
+
 test('a drag of another slider recomputes the map, coarse while dragging, refined at the end', async ({ page }) => {
   await open(page, '#map-x-points=60&map-y-points=50');
   await mapDone(page);
