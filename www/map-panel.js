@@ -297,8 +297,10 @@ export class MapPanel {
     c.addEventListener('mousemove', (ev) => {
       const cell = cellOf(ev);
       if (cell) this.read(cell.i, cell.j, 'click');
+      this.box('hoverBox', 'map-hover-box', cell);
     });
     c.addEventListener('mouseleave', () => {
+      this.box('hoverBox', 'map-hover-box', null);
       // The keyboard cursor's cell, if there is one, is read out again instead.
       if (this.cursor) this.placeCursor();
       else this.read(null);
@@ -315,7 +317,7 @@ export class MapPanel {
       this.placeCursor();
     });
     c.addEventListener('blur', () => {
-      this.cursorBox?.setAttribute('hidden', '');
+      this.box('cursorBox', 'map-cursor', null);
       this.cursor = null;
     });
     c.addEventListener('keydown', (ev) => {
@@ -362,17 +364,28 @@ export class MapPanel {
     const d = this.drawn;
     if (!d || !this.cursor) return;
     this.cursor = { i: Math.min(this.cursor.i, d.map.nx - 1), j: Math.min(this.cursor.j, d.map.ny - 1) };
-    if (!this.cursorBox) {
-      this.cursorBox = el('div', { class: 'map-cursor', 'aria-hidden': 'true' });
-      this.canvas.parentElement.append(this.cursorBox);
+    this.box('cursorBox', 'map-cursor', document.activeElement === this.canvas ? this.cursor : null);
+    this.read(this.cursor.i, this.cursor.j, 'Enter');
+  }
+
+  /**
+   * Shows the box `name` (an element of class `cls` over the canvas, made at first use) over
+   * `cell` of the map drawn, at least 6 CSS pixels wide, or hides it (`cell` null).
+   */
+  box(name, cls, cell) {
+    const d = this.drawn;
+    if (!this[name]) {
+      this[name] = el('div', { class: cls, 'aria-hidden': 'true' });
+      this.canvas.parentElement.append(this[name]);
     }
+    const b = this[name];
+    b.hidden = !cell || !d;
+    if (b.hidden) return;
     const r = this.canvas.width / Math.max(1, this.canvas.clientWidth);
-    const { x, y } = cellCentre(d.placed, d.map.nx, d.map.ny, this.cursor.i, this.cursor.j);
+    const { x, y } = cellCentre(d.placed, d.map.nx, d.map.ny, cell.i, cell.j);
     const w = Math.max(6, (d.placed.right - d.placed.left) / d.map.nx / r);
     const h = Math.max(6, (d.placed.bottom - d.placed.top) / d.map.ny / r);
-    Object.assign(this.cursorBox.style, { left: `${x / r - w / 2}px`, top: `${y / r - h / 2}px`, width: `${w}px`, height: `${h}px` });
-    this.cursorBox.hidden = document.activeElement !== this.canvas;
-    this.read(this.cursor.i, this.cursor.j, 'Enter');
+    Object.assign(b.style, { left: `${x / r - w / 2}px`, top: `${y / r - h / 2}px`, width: `${w}px`, height: `${h}px` });
   }
 
   /** Shows cell (i, j) of the map drawn in #map-hover (its full-precision values in data-*). */
@@ -487,8 +500,15 @@ export class MapPanel {
     this.drawnAt = now;
     $('map-best').disabled = !this.drawn.best;
     $('export-map-csv').disabled = !(map.stage === 'refined' || map.stage === 'coarse');
+    // What the pointer or the cursor reads is read again from the new drawing (its cell, if
+    // the new grid still has it).
     if (this.cursor) this.placeCursor();
-    else if (this.hover.dataset.i !== undefined) this.read(Number(this.hover.dataset.i), Number(this.hover.dataset.j), 'click');
+    else if (this.hover.dataset.i !== undefined) {
+      const [i, j] = [Number(this.hover.dataset.i), Number(this.hover.dataset.j)];
+      const inside = i < map.nx && j < map.ny;
+      this.read(inside ? i : null, j, 'click');
+      this.box('hoverBox', 'map-hover-box', inside ? { i, j } : null);
+    }
     document.dispatchEvent(new CustomEvent('vibromotor:map-drawn', { detail: { stage: map.stage, since: now - this.requestedAt } }));
     return true;
   }
