@@ -7,8 +7,8 @@
  * `vibromotor map` on every core (rayon), wall time.
  *
  * What the page offers and this relies on: the Map panel's `#map-canvas`, its
- * `vibromotor:map-drawn` events (`detail.stage`, `detail.since`: ms since the request), and
- * `window.vibromotor.map.recompute()`.
+ * `vibromotor:map-drawn` events (`detail.stage`, `detail.id`: the request's number), and
+ * `window.vibromotor.map.recompute()` and `.requests` (requests started).
  */
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
@@ -46,12 +46,14 @@ function oneMap(page, how, k) {
         const t0 = performance.now();
         const out = { coarse: NaN, full: NaN };
         const timer = setTimeout(() => reject(new Error('no full map within 60 s')), 60_000);
+        let id = null; // the request this map is, once it has started
         const on = (e) => {
           const now = performance.now();
-          if (e.detail.stage === 'coarse' && Number.isNaN(out.coarse)) out.coarse = now - t0;
-          // The map shown before is redrawn first when an edit moves its ring: a full map counts
-          // only after the new one's coarse picture.
-          if (e.detail.stage === 'refined' && !Number.isNaN(out.coarse)) {
+          if (id === null || e.detail.id !== id) return;
+          // The first picture of the new map: its coarse map, or (on a slow frame) already the
+          // refined one filling in over it.
+          if (e.detail.stage !== 'empty' && Number.isNaN(out.coarse)) out.coarse = now - t0;
+          if (e.detail.stage === 'refined') {
             out.full = now - t0;
             document.removeEventListener('vibromotor:map-drawn', on);
             clearTimeout(timer);
@@ -62,8 +64,11 @@ function oneMap(page, how, k) {
           }
         };
         document.addEventListener('vibromotor:map-drawn', on);
+        const before = v.map.requests;
         if (how === 'edit') v.applyState({ ...v.state, a: 0.5 + 0.001 * k }, ['a']);
         else v.map.recompute();
+        if (v.map.requests === before) reject(new Error('no map was asked for (is the panel on screen?)'));
+        id = v.map.requests;
       }),
     { how, k },
   );

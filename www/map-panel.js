@@ -64,6 +64,7 @@ export class MapPanel {
     this.drawnAt = -Infinity;
     this.cursor = null; // { i, j } of the keyboard cursor
     this.requestedAt = 0;
+    this.requests = 0; // requests started, each map's `request.id` (for scripts that time them)
     this.status = new SweepStatus({ progress: $('map-progress'), text: $('map-status'), boxes: [this.section] }, PROGRESS_INTERVAL);
     this.error = null;
     this.runner = new MapRunner({
@@ -450,6 +451,7 @@ export class MapPanel {
     if (request.key === this.key) return;
     this.key = request.key;
     this.requestedAt = performance.now();
+    request.id = ++this.requests;
     this.runner.start(request, { patient });
   }
 
@@ -509,7 +511,7 @@ export class MapPanel {
       this.read(inside ? i : null, j, 'click');
       this.box('hoverBox', 'map-hover-box', inside ? { i, j } : null);
     }
-    document.dispatchEvent(new CustomEvent('vibromotor:map-drawn', { detail: { stage: map.stage, since: now - this.requestedAt } }));
+    document.dispatchEvent(new CustomEvent('vibromotor:map-drawn', { detail: { stage: map.stage, id: map.request?.id, since: now - this.requestedAt } }));
     return true;
   }
 
