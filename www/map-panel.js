@@ -444,11 +444,18 @@ export class MapPanel {
    * recomputed if what it depends on changed and it is on screen. `patient`: a drag's input.
    */
   refresh({ patient = false } = {}) {
-    this.dirty = true;
     this.describe();
-    if (!this.visible) return;
+    if (!this.visible) {
+      this.dirty = true;
+      return;
+    }
     const request = this.request(this.getState());
-    if (request.key === this.key) return;
+    if (request.key === this.key) {
+      // The same map: only its marks may have moved.
+      this.dirty = true;
+      return;
+    }
+    // A new map comes: the one shown stays as it is until its coarse picture replaces it.
     this.key = request.key;
     this.requestedAt = performance.now();
     request.id = ++this.requests;
@@ -472,7 +479,10 @@ export class MapPanel {
     this.status.show();
     if (!this.dirtyFlag || !this.visible || this.canvas.width === 0) return false;
     const now = performance.now();
-    if (this.shown?.stage === 'partial' && now - this.drawnAt < PARTIAL_INTERVAL) return false;
+    // Rows of one map are drawn at most every PARTIAL_INTERVAL; the first drawing of a map
+    // (its coarse picture, seen through its first rows if they came first) at once.
+    const again = this.shown?.stage === 'partial' && this.drawn?.map.stage === 'partial' && this.drawn.map.request === this.shown.request;
+    if (again && now - this.drawnAt < PARTIAL_INTERVAL) return false;
     this.dirtyFlag = false;
     const s = this.getState();
     const q = s['map-quantity'];
