@@ -1,19 +1,8 @@
 //! The command-line interface: records with the promised fields, one-line errors, exit code 2.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_vibromotor"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::run_cli as run;
 
 #[test]
 fn characteristics_json_has_the_promised_fields_and_matches_the_library() {

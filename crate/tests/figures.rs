@@ -2,22 +2,12 @@
 //! curves are the engine's numbers; parameters change them; bad input is refused in one line.
 #![cfg(not(target_arch = "wasm32"))] // Native only: runs the CLI as a process.
 
+mod common;
+use common::run_cli as run;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use vibromotor::{sweep_omegas, Grid, Method, Params, Settings, Sweep};
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_vibromotor"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// A fresh, empty folder for one test (removed first if a previous run left it).
 fn scratch(name: &str) -> PathBuf {

@@ -3,7 +3,9 @@
 //! grid is refused naming what is wrong. The CLI's map: shape, columns, errors.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
-use std::process::Command;
+mod common;
+use common::run_cli as cli;
+
 use vibromotor::known::paper;
 use vibromotor::{characteristics, map, Axis, Error, MapAxis, MapSpec, Method, Settings};
 
@@ -143,18 +145,6 @@ fn a_bad_grid_is_refused_naming_what_is_wrong() {
         Ok(m) if m.eta.len() == 1
     ));
     let _ = Error::SameAxis { x: "mu", y: "mu" };
-}
-
-fn cli(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_vibromotor"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]
