@@ -204,6 +204,11 @@ export class Engine {
     return this.call((sim) => sim.draw_phase(canvas));
   }
 
+  /** Draws a design map, marking cell `best`; returns where its cells are (`draw_map`). */
+  drawMap(canvas, spec, values, quantity, contours, best) {
+    return this.call((sim) => sim.draw_map(canvas, spec, values, quantity, contours, best));
+  }
+
   historySeries() {
     return this.call((sim) => sim.history_series());
   }

@@ -126,21 +126,28 @@ pub fn draw<DB: DrawingBackend>(
     let scale = Scale::for_values(chart.values);
     let (w, h) = (place.right - place.left, place.bottom - place.top);
 
-    // The cells, as one image.
+    // The cells, as one image. Each cell's colour is found once and each pixel column's cell
+    // once, then every row copied from them: a map is redrawn as its rows come in, and a
+    // colour per pixel (half a million on a wide screen) cost the page's main thread several
+    // times more.
+    let colours: Vec<[u8; 3]> = chart.values.iter().map(|&v| scale.colour(v)).collect();
+    let columns: Vec<usize> = (0..w)
+        .map(|qx| {
+            ((qx as f64 + 0.5) / w as f64 * nx as f64)
+                .floor()
+                .min(nx as f64 - 1.0) as usize
+        })
+        .collect();
     let mut pixels = vec![0u8; (w * h * 3) as usize];
-    for py in 0..h {
+    for (py, line) in pixels.chunks_exact_mut((w * 3) as usize).enumerate() {
         let j = ny
             - 1
             - ((py as f64 + 0.5) / h as f64 * ny as f64)
                 .floor()
                 .min(ny as f64 - 1.0) as usize;
-        for qx in 0..w {
-            let i = ((qx as f64 + 0.5) / w as f64 * nx as f64)
-                .floor()
-                .min(nx as f64 - 1.0) as usize;
-            let [r, g, b] = scale.colour(chart.values[j * nx + i]);
-            let at = ((py * w + qx) * 3) as usize;
-            pixels[at..at + 3].copy_from_slice(&[r, g, b]);
+        let row = &colours[j * nx..(j + 1) * nx];
+        for (px, &i) in line.chunks_exact_mut(3).zip(&columns) {
+            px.copy_from_slice(&row[i]);
         }
     }
     root.draw(&Image {
@@ -314,11 +321,20 @@ pub fn draw<DB: DrawingBackend>(
             ShapeStyle::from(&INK).stroke_width(theme.px(1.5)),
         ))
         .map_err(failed)?;
+        // On a narrow map (a phone) the words take two lines rather than run over the bar.
+        let room = (place.right - place.left - px(20.0)).max(0) as u32;
+        let wide = root
+            .estimate_text_size(words, &font)
+            .is_ok_and(|(w, _)| w > room);
+        let lines = match words.split_once(" at ") {
+            Some((what, at)) if wide => vec![what.to_string(), format!("at {at}")],
+            _ => vec![words.clone()],
+        };
         draw_note(
             root,
             (place.left + px(6.0), place.top + px(6.0)),
             &font,
-            std::slice::from_ref(words),
+            &lines,
             px(4.0),
         )?;
     }
