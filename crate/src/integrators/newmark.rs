@@ -353,7 +353,12 @@ impl Stepper {
     ///
     /// Calls `segment` for each run of whole steps in one mode and for each split step, in
     /// order, so that the steady-state solver can build the period map's Jacobian.
-    #[inline]
+    ///
+    /// Never inlined: `Penalty::advance` instantiates it four ways (two rules, with and
+    /// without a record), and inlined into that one function the step loop compiled about 50 %
+    /// slower natively (SWEEP-120 14.3 ms against 9.0 ms); on its own it is the tight loop it
+    /// was when the rule was a type parameter. The .wasm's speed is the same either way.
+    #[inline(never)]
     pub(crate) fn advance<const LOCATED: bool>(
         &self,
         state: &mut State,
