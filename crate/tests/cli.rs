@@ -289,3 +289,23 @@ fn si_sweeps_and_maps_run_in_hertz_and_si_axes() {
     assert_eq!(code, 2);
     assert!(err.contains("logarithmic"), "{err}");
 }
+
+#[test]
+fn a_reader_that_closes_the_pipe_early_ends_the_run_quietly() {
+    use std::process::{Command, Stdio};
+    // Far more output than a pipe buffers, and the reading end closed before any of it is
+    // written: the write fails with a broken pipe, which must not be a panic.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vibromotor"))
+        .args([
+            "history", "--omega", "1", "--t-end", "2000", "--format", "csv",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "stderr: {stderr}");
+    assert_eq!(out.status.code(), Some(0), "stderr: {stderr}");
+}

@@ -356,13 +356,26 @@ pub fn main() -> i32 {
         }
     };
     match run(cli) {
-        Ok(text) => {
-            println!("{text}");
-            0
-        }
+        Ok(text) => write_out(&text),
         Err(e) => {
             eprintln!("vibromotor: {e}");
             USAGE
+        }
+    }
+}
+
+/// Writes the command's output. A reader that closes the pipe early (`vibromotor sweep … | head`)
+/// has all it wanted, so a broken pipe ends the run quietly with success, as Unix tools do;
+/// `println!` would panic there instead. Any other write error is reported.
+fn write_out(text: &str) -> i32 {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+        Ok(()) => 0,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => 0,
+        Err(e) => {
+            eprintln!("vibromotor: cannot write the output: {e}");
+            1
         }
     }
 }
