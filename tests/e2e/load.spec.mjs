@@ -85,9 +85,12 @@ for (const [name, hash] of DRAGS) {
       return { ...n, ...window.__draws };
     });
     expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
-    // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine.
-    expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3);
-    expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(3 * 4);
+    // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine;
+    // and, where frames are slower than that (a loaded machine), at least every other frame:
+    // the frame that answers an input defers the rest once, never twice.
+    const follows = Math.min(3, Math.floor(drawn.frames / 2));
+    expect(drawn.phase, JSON.stringify(drawn)).toBeGreaterThanOrEqual(follows);
+    expect(drawn.curve, JSON.stringify(drawn)).toBeGreaterThanOrEqual(follows * 4);
     expect(drawn.results, `new curves arrive during the drag: ${JSON.stringify(drawn)}`).toBeGreaterThan(0);
     // The drag's last value is the one computed in full: a point of the refined curves against
     // the native engine at the final μ.
