@@ -1,5 +1,6 @@
 //! A characteristic of motion against ω, as in the paper's Fig. 3–6, with a marker at the
-//! current ω and its value printed.
+//! current ω and its value printed; or, for a real drive, against f in Hz with SI values
+//! ([`Units::Si`]), with a design target's frequency band and best frequency marked.
 
 use plotters::prelude::*;
 
@@ -61,6 +62,70 @@ impl Kind {
     }
 }
 
+/// The unit system of a curve's axes. The chart draws the numbers it is given: in SI the page
+/// passes frequencies in Hz and SI values (the engine's `Performance`), and only the captions
+/// and symbols change here, so both systems share one chart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Units {
+    /// The paper's per-unit-mass quantities against ω.
+    #[default]
+    Paper,
+    /// A real drive: against f in Hz; v̄₂ in m/s, the useful and input powers in W (in the
+    /// places of A_n and A_v), η as it is.
+    Si,
+}
+
+impl Kind {
+    /// The caption in a unit system.
+    pub fn title_in(self, units: Units) -> &'static str {
+        match (units, self) {
+            (Units::Paper, k) => k.title(),
+            (Units::Si, Self::MeanV2) => "v̄₂ — mean speed of the driven body (m/s)",
+            (Units::Si, Self::An) => "P — useful power m₁·A_n·f (W; < 0 against a load)",
+            (Units::Si, Self::Av) => "P_in — input power m₁·A_v·f (W)",
+            (Units::Si, Self::Eta) => self.title(),
+        }
+    }
+
+    /// The symbol in a unit system, with its unit.
+    pub fn symbol_in(self, units: Units) -> &'static str {
+        match (units, self) {
+            (Units::Paper, k) => k.symbol(),
+            (Units::Si, Self::MeanV2) => "v̄₂ (m/s)",
+            (Units::Si, Self::An) => "P (W)",
+            (Units::Si, Self::Av) => "P_in (W)",
+            (Units::Si, Self::Eta) => "η",
+        }
+    }
+}
+
+impl Units {
+    /// The x axis' caption.
+    pub fn x_desc(self) -> &'static str {
+        match self {
+            Self::Paper => "ω (excitation frequency)",
+            Self::Si => "f (excitation frequency, Hz)",
+        }
+    }
+
+    /// The x variable in the marker's note.
+    fn x_symbol(self) -> &'static str {
+        match self {
+            Self::Paper => "ω",
+            Self::Si => "f",
+        }
+    }
+}
+
+/// A design target on a curve: where the drive meets it and the frequency chosen for it.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Target<'a> {
+    /// Intervals of x where the target is met, as pairs [from₀, to₀, from₁, to₁, …].
+    pub bands: &'a [f64],
+    /// The best frequency for the target, if any meets it.
+    pub best: Option<f64>,
+}
+
 /// Everything one characteristic curve shows.
 #[derive(Debug, Clone, Copy)]
 pub struct Curve<'a> {
@@ -76,6 +141,10 @@ pub struct Curve<'a> {
     pub log_x: bool,
     /// The current ω with the characteristic's value there (and the overlay's, if any).
     pub marker: Option<(f64, f64, Option<f64>)>,
+    /// The unit system of the captions (the x values and the values are given in it).
+    pub units: Units,
+    /// A design target's marks (none: nothing drawn).
+    pub target: Target<'a>,
 }
 
 /// Draws one characteristic curve on `root` (a canvas, or a handout's page).
@@ -132,7 +201,7 @@ pub fn draw<DB: DrawingBackend>(
     let mut builder = ChartBuilder::on(root);
     let caption = fitting(
         root,
-        &shortened(curve.kind.title()),
+        &shortened(curve.kind.title_in(curve.units)),
         &theme.font(title),
         theme.px(margin),
     );
@@ -162,10 +231,11 @@ fn draw_on<DB: DrawingBackend>(
     draw_mesh(
         &mut cc,
         &theme,
-        ("ω (excitation frequency)", curve.kind.symbol()),
+        (curve.units.x_desc(), curve.kind.symbol_in(curve.units)),
         (8, 6),
         (hi - lo, y1 - y0),
     )?;
+    draw_target(&mut cc, &curve.target, theme, (lo, hi), (y0, y1))?;
     let map = PixelMap::new(
         (lo, hi),
         (y0, y1),
@@ -204,9 +274,10 @@ fn draw_on<DB: DrawingBackend>(
         // The current values, in the top-left corner of the plot area; the overlaid model's
         // on a line of its own, so that the small charts need not cut it off.
         let mut lines = vec![format!(
-            "ω = {}: {} = {}",
+            "{} = {}: {} = {}",
+            curve.units.x_symbol(),
             value(w),
-            curve.kind.symbol(),
+            curve.kind.symbol_in(curve.units),
             value(v)
         )];
         if let (Some(o), Some((_, primary, name))) = (o, curve.overlay) {
@@ -241,6 +312,40 @@ fn draw_on<DB: DrawingBackend>(
             &theme.font(13.0),
             &[(primary_name, PRIMARY), (overlay_name, OVERLAY)],
         )?;
+    }
+    Ok(())
+}
+
+/// The colour of a design target's band (where the drive meets it) and its best frequency.
+const TARGET: RGBColor = RGBColor(40, 150, 80);
+
+/// Shades the target's bands (clipped to the x range) under the curves and draws the best
+/// frequency as a dashed vertical line, so the curves stay readable on top.
+fn draw_target<DB: DrawingBackend>(
+    cc: &mut Chart<'_, DB>,
+    target: &Target,
+    theme: Theme,
+    (lo, hi): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> Result<(), ChartError> {
+    let bands = target
+        .bands
+        .chunks_exact(2)
+        .map(|b| (b[0].max(lo), b[1].min(hi)))
+        .filter(|(a, b)| a.is_finite() && b.is_finite() && a <= b);
+    cc.draw_series(
+        bands.map(|(a, b)| Rectangle::new([(a, y0), (b, y1)], TARGET.mix(0.14).filled())),
+    )
+    .map_err(failed)?;
+    if let Some(f) = target.best.filter(|f| (lo..=hi).contains(f)) {
+        // Dashes drawn as short segments: plotters' line styles have no dash pattern.
+        let n = 24;
+        let step = (y1 - y0) / f64::from(2 * n);
+        cc.draw_series((0..n).map(|i| {
+            let a = y0 + f64::from(2 * i) * step;
+            PathElement::new([(f, a), (f, a + step)], TARGET.stroke_width(theme.px(2.0)))
+        }))
+        .map_err(failed)?;
     }
     Ok(())
 }

@@ -9,12 +9,12 @@ use web_sys::HtmlCanvasElement;
 use super::convert::{js_message, run_name};
 use super::map::read_spec;
 use super::Simulator;
-use crate::charts::curve::{self, Curve, Kind};
+use crate::charts::curve::{self, Curve, Kind, Target, Units};
 use crate::charts::history::{self as time_chart, Series, TimeChart, QUANTITIES};
 use crate::charts::map::{self, MapChart};
 use crate::charts::phase::{self, Orbit};
 use crate::charts::{backend, failed, value, Area, Canvas, ChartError, Theme};
-use crate::{Characteristics, History, Settings};
+use crate::{freq_of, Characteristics, History, Performance, Settings};
 
 /// A chart's error as the JavaScript value the page shows: its message, as a string (as the
 /// charts have always thrown).
@@ -176,6 +176,64 @@ impl Simulator {
             overlay,
             log_x,
             marker,
+            units: Units::Paper,
+            target: Target::default(),
+        };
+        on_canvas(canvas, |root, theme| curve::draw(root, theme, &curve))
+    }
+
+    /// Draws one characteristic of a real drive of vibrating mass `m1` (kg) against f in Hz:
+    /// `kind` as for [`draw_curve`](Self::draw_curve), its values in SI — "mean_v2" the speed
+    /// (m/s), "a_n" the useful power and "a_v" the input power (W), "eta" — at `freqs`, as
+    /// `performance_packed` gives them. The marker is the last `characteristics()` converted
+    /// by the engine's `Performance`. A design target shades `bands` (pairs of frequencies
+    /// where it is met) and marks `best`, the frequency chosen for it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_curve_si(
+        &self,
+        canvas: HtmlCanvasElement,
+        kind: &str,
+        freqs: &[f64],
+        values: &[f64],
+        overlay: &[f64],
+        log_x: bool,
+        m1: f64,
+        bands: &[f64],
+        best: Option<f64>,
+    ) -> Result<(), JsValue> {
+        let kind = Kind::parse(kind).map_err(js_chart)?;
+        let pick = |c: &Characteristics| {
+            let p = Performance::new(self.omega, c.mean_v2, c.a_n, c.a_v, c.eta, m1);
+            match kind {
+                Kind::MeanV2 => p.speed_m_s,
+                Kind::An => p.power_w,
+                Kind::Av => p.input_power_w,
+                Kind::Eta => p.eta,
+            }
+        };
+        let marker = self.characteristics.as_ref().map(|c| {
+            (
+                freq_of(self.omega),
+                pick(c),
+                self.overlay_characteristics.as_ref().map(pick),
+            )
+        });
+        let overlay = (!overlay.is_empty()).then(|| {
+            (
+                overlay,
+                run_name(&self.settings),
+                run_name(&self.overlay_settings()),
+            )
+        });
+        let curve = Curve {
+            kind,
+            omegas: freqs,
+            values,
+            overlay,
+            log_x,
+            marker,
+            units: Units::Si,
+            target: Target { bands, best },
         };
         on_canvas(canvas, |root, theme| curve::draw(root, theme, &curve))
     }

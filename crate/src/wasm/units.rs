@@ -5,7 +5,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::convert::{js_error, js_message, to_js};
-use crate::{Drive, Input, Params, Performance};
+use crate::{freq_of, omega_of, Drive, Input, Params, Performance};
 
 fn input(value: JsValue, what: &str) -> Result<Input, JsValue> {
     serde_wasm_bindgen::from_value(value)
@@ -40,4 +40,54 @@ pub fn performance(
     m1: f64,
 ) -> Result<JsValue, JsValue> {
     to_js(&Performance::new(omega, mean_v2, a_n, a_v, eta, m1))
+}
+
+/// ω = 2πf of a frequency `freq` in Hz; f ≤ 0 or not a number is refused naming f and its
+/// unit ("f must be > 0 Hz, got 0").
+#[wasm_bindgen]
+pub fn omega_of_freq(freq: f64) -> Result<f64, JsValue> {
+    omega_of(freq).map_err(js_error)
+}
+
+/// f = ω/2π in Hz of an angular frequency `omega`.
+#[wasm_bindgen]
+pub fn freq_of_omega(omega: f64) -> f64 {
+    freq_of(omega)
+}
+
+/// A whole curve's performance at once, for a drive of vibrating mass `m1` (kg): from the
+/// characteristics at `omegas` (the blocks of a sweep) to one `Float64Array` of 6 blocks of n —
+/// freq_hz, speed_m_s, useful_work_j, power_w, input_power_w, eta — each point by
+/// [`Performance::new`], so the page converts no number itself.
+#[wasm_bindgen]
+pub fn performance_packed(
+    omegas: &[f64],
+    mean_v2: &[f64],
+    a_n: &[f64],
+    a_v: &[f64],
+    eta: &[f64],
+    m1: f64,
+) -> Result<Vec<f64>, JsValue> {
+    let n = omegas.len();
+    if [mean_v2.len(), a_n.len(), a_v.len(), eta.len()] != [n; 4] {
+        return Err(js_message(&format!(
+            "performance_packed needs {n} values of each characteristic, one per ω"
+        )));
+    }
+    let mut out = vec![0.0; 6 * n];
+    for i in 0..n {
+        let p = Performance::new(omegas[i], mean_v2[i], a_n[i], a_v[i], eta[i], m1);
+        let fields = [
+            p.freq_hz,
+            p.speed_m_s,
+            p.useful_work_j,
+            p.power_w,
+            p.input_power_w,
+            p.eta,
+        ];
+        for (b, v) in fields.into_iter().enumerate() {
+            out[b * n + i] = v;
+        }
+    }
+    Ok(out)
 }

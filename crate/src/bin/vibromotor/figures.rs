@@ -29,7 +29,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use vibromotor::charts::curve::{Curve, Kind};
+use vibromotor::charts::curve::{self as curve_chart, Curve, Kind};
 use vibromotor::charts::figure::{self, Header};
 use vibromotor::charts::history::{Series, TimeChart, QUANTITIES};
 use vibromotor::charts::{svg, ChartError};
@@ -210,6 +210,8 @@ fn curve_figure(
         overlay: None,
         log_x: grid.log,
         marker: None,
+        units: curve_chart::Units::Paper,
+        target: curve_chart::Target::default(),
     };
     svg::document(CURVE_PAGE, |root, theme| {
         figure::characteristic(root, theme, &head, &chart)
