@@ -6,7 +6,7 @@
  * The panel reports edits and shows what it is told; deciding whether a value is acceptable is
  * left to the caller (which asks the engine), so no rule of the model is repeated here.
  */
-import { CONTROLS, GROUPS } from './defs.js';
+import { CONTROLS, GROUPS, GROUP_UNITS } from './defs.js';
 import { parseNumber } from './state.js';
 
 /** Slider positions: fine enough for smooth dragging, coarse enough for arrow keys. */
@@ -75,8 +75,12 @@ export function fieldText(v) {
  */
 export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave, onEscape, onReset, extras = {} }) {
   const rows = new Map();
-  for (const [group, legend] of GROUPS) {
-    const fs = el('fieldset', { class: 'group', id: `group-${group}` }, el('legend', { text: legend }));
+  const groups = [];
+  for (const [group, legend, siLegend = legend] of GROUPS) {
+    const legendNode = el('legend', { text: legend });
+    const fs = el('fieldset', { class: 'group', id: `group-${group}` }, legendNode);
+    const g = { group, fs, legendNode, legend, siLegend, rows: [], extras: extras[group] ?? [] };
+    groups.push(g);
     for (const c of CONTROLS.filter((c) => c.group === group)) {
       const id = `param-${c.name}`;
       const msgId = `msg-${c.name}`;
@@ -112,6 +116,8 @@ export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave
         { for: id },
         el('span', { class: 'sym', text: c.sym }),
         el('span', { class: 'meaning', text: c.label }),
+        // The unit, in SI (a paper control has none: its quantities are per unit mass).
+        el('span', { class: 'unit', text: c.unit ?? '' }),
       );
       const row = el('div', { class: 'ctl', id: `ctl-${c.name}` }, label, el('div', { class: 'inputs' }, slider, field, reset), msg);
       slider.addEventListener('input', () => onSet(c.name, fromPosition(c, Number(slider.value))));
@@ -127,14 +133,40 @@ export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave
       });
       field.addEventListener('blur', () => onLeave(c.name));
       reset.addEventListener('click', () => onReset(c.name));
-      rows.set(c.name, { c, slider, field, msg, row });
+      rows.set(c.name, { c, slider, field, msg, row, label });
+      g.rows.push(rows.get(c.name));
       fs.append(row);
     }
     for (const node of extras[group] ?? []) fs.append(node);
     root.append(fs);
   }
 
+  let shown = null; // the unit system the panel shows
   return {
+    /**
+     * Shows the controls of unit system `units` ('paper' or 'si'); the other's rows leave the
+     * document (so that the panel holds only what applies: no hidden slider to tab to or to
+     * find), keeping their values, which are the other system's, waiting. The shared ones
+     * (the initial conditions) show their SI unit in SI. Nothing moves unless the system
+     * changes, so no focused control loses its focus.
+     */
+    system(units) {
+      if (units === shown) return;
+      shown = units;
+      for (const g of groups) {
+        const own = g.rows.filter(({ c }) => !c.units || c.units === units).map((r) => r.row);
+        g.fs.replaceChildren(g.legendNode, ...own, ...g.extras);
+      }
+      for (const { c, slider, label } of rows.values()) {
+        const unit = c.unit ?? (units === 'si' ? c.siUnit : undefined);
+        label.querySelector('.unit').textContent = unit ? `(${unit})` : '';
+        slider.setAttribute('aria-label', `${c.sym}${unit ? ` in ${unit}` : ''}, ${c.label} (slider)`);
+      }
+      for (const g of groups) {
+        g.fs.hidden = Boolean(GROUP_UNITS[g.group]) && GROUP_UNITS[g.group] !== units;
+        g.legendNode.textContent = units === 'si' ? g.siLegend : g.legend;
+      }
+    },
     /** Shows `v` in the field (unless the user is typing there) and on the slider. */
     show(name, v, { keepField = false } = {}) {
       const r = rows.get(name);

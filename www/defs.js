@@ -11,40 +11,91 @@
 export const SCALES = ['lin', 'log', 'log0', 'int', 'logint'];
 
 /**
- * kind: 'param' (a field of Params; `path` inside it), 'omega', 'setting' or 'ui'.
+ * kind: 'param' (a field of Params; `path` inside it), 'omega', 'setting' or 'ui'; for a real
+ * drive 'drive' (a field of the engine's Drive), 'freq' (f in Hz) and 'mirror' (the target's
+ * load, which is −F₂ shown a second time).
  * group: the fieldset the control is shown in.
+ * units: 'paper' or 'si' for a control shown in that unit system only (none: in both); `unit`
+ * is its unit, `siUnit` the unit of a shared control in SI (the initial conditions).
  */
+/**
+ * Real drives to start from in SI (issue 12), each the numbers of a plausible device and the
+ * reasoning behind them (README, "Designing a real drive"); `note` is the page's one line.
+ * Both are tuned as the paper's values are proportioned: mass 1's quality factor
+ * √(k·m₁)/c₁ = 10, the coupling c_λ = 100·m₁·n₁ (the paper's λ = 100 at n₁ = 1), μ between 2
+ * and 3, so they behave like the paper's drive at the scale of a real one.
+ */
+export const DRIVE_PRESETS = {
+  pipe: {
+    title: 'In-pipe robot',
+    note: 'In-pipe robot: a 50 g voice-coil mover on a 40 Hz spring (k = 3160 N/m, Q = 10) inside a 150 g body whose bristles grip the pipe one way; 0.3 N of drive, a 0.05 N cable drag.',
+    drive: { m1: 0.05, m2: 0.15, k: 3160, c1: 1.26, c2: 2, clambda: 1260, F0: 0.3, F2: -0.05 },
+    freq: 40,
+    range: [5, 200],
+  },
+  capsule: {
+    title: 'Capsule robot',
+    note: 'Capsule robot: a 1.5 g magnet on a 20 Hz spring (k = 23.7 N/m, Q = 10) in a 3.5 g pill-sized shell, driven by an outside coil at 3 mN against 0.5 mN of the gut’s resistance.',
+    drive: { m1: 0.0015, m2: 0.0035, k: 23.7, c1: 0.019, c2: 0.1, clambda: 19, F0: 0.003, F2: -0.0005 },
+    freq: 15,
+    range: [2, 100],
+  },
+};
+
+/** The SI controls start at the in-pipe robot (the paper's own values start the paper's system). */
+const SI = DRIVE_PRESETS.pipe;
+
 export const CONTROLS = [
-  { name: 'omega', kind: 'omega', group: 'excitation', sym: 'ω', label: 'excitation frequency', min: 0.02, max: 10, scale: 'log' },
-  { name: 'a', kind: 'param', path: ['a'], group: 'excitation', sym: 'a', label: 'amplitude of the excitation force a·sin ωt', min: 0, max: 3, scale: 'lin' },
-  { name: 'n1', kind: 'param', path: ['n1'], group: 'mass1', sym: 'n₁', label: 'stiffness parameter (spring constant n₁²)', min: 0, max: 5, scale: 'lin' },
-  { name: 'h1', kind: 'param', path: ['h1'], group: 'mass1', sym: 'h₁', label: 'viscous friction of mass 1', min: 0.001, max: 10, scale: 'log0' },
-  { name: 'mu', kind: 'param', path: ['mu'], group: 'mass2', sym: 'μ', label: 'mass of mass 2 (mass 1 is the unit)', min: 0.01, max: 100, scale: 'log' },
-  { name: 'h2', kind: 'param', path: ['h2'], group: 'mass2', sym: 'h₂', label: 'viscous friction of mass 2', min: 0.001, max: 10, scale: 'log0' },
-  { name: 'f2', kind: 'param', path: ['f2'], group: 'mass2', sym: 'f₂', label: 'constant force on mass 2 (< 0: a load against forward drift)', min: -0.05, max: 0.05, scale: 'lin' },
-  { name: 'lambda', kind: 'param', path: ['lambda'], group: 'coupling', sym: 'λ', label: 'friction of the one-way coupling (penalty coefficient)', min: 0.1, max: 10000, scale: 'log0' },
-  { name: 'u1', kind: 'param', path: ['initial', 'u1'], group: 'initial', sym: 'u₁(0)', label: 'initial displacement of mass 1', min: -2, max: 2, scale: 'lin' },
-  { name: 'u2', kind: 'param', path: ['initial', 'u2'], group: 'initial', sym: 'u₂(0)', label: 'initial displacement of mass 2', min: -2, max: 2, scale: 'lin' },
-  { name: 'v1', kind: 'param', path: ['initial', 'v1'], group: 'initial', sym: 'du₁/dt(0)', label: 'initial velocity of mass 1', min: -1, max: 1, scale: 'lin' },
-  { name: 'v2', kind: 'param', path: ['initial', 'v2'], group: 'initial', sym: 'du₂/dt(0)', label: 'initial velocity of mass 2', min: -1, max: 1, scale: 'lin' },
+  { name: 'omega', units: 'paper', kind: 'omega', group: 'excitation', sym: 'ω', label: 'excitation frequency', min: 0.02, max: 10, scale: 'log' },
+  { name: 'a', units: 'paper', kind: 'param', path: ['a'], group: 'excitation', sym: 'a', label: 'amplitude of the excitation force a·sin ωt', min: 0, max: 3, scale: 'lin' },
+  { name: 'n1', units: 'paper', kind: 'param', path: ['n1'], group: 'mass1', sym: 'n₁', label: 'stiffness parameter (spring constant n₁²)', min: 0, max: 5, scale: 'lin' },
+  { name: 'h1', units: 'paper', kind: 'param', path: ['h1'], group: 'mass1', sym: 'h₁', label: 'viscous friction of mass 1', min: 0.001, max: 10, scale: 'log0' },
+  { name: 'mu', units: 'paper', kind: 'param', path: ['mu'], group: 'mass2', sym: 'μ', label: 'mass of mass 2 (mass 1 is the unit)', min: 0.01, max: 100, scale: 'log' },
+  { name: 'h2', units: 'paper', kind: 'param', path: ['h2'], group: 'mass2', sym: 'h₂', label: 'viscous friction of mass 2', min: 0.001, max: 10, scale: 'log0' },
+  { name: 'f2', units: 'paper', kind: 'param', path: ['f2'], group: 'mass2', sym: 'f₂', label: 'constant force on mass 2 (< 0: a load against forward drift)', min: -0.05, max: 0.05, scale: 'lin' },
+  { name: 'lambda', units: 'paper', kind: 'param', path: ['lambda'], group: 'coupling', sym: 'λ', label: 'friction of the one-way coupling (penalty coefficient)', min: 0.1, max: 10000, scale: 'log0' },
+  { name: 'u1', siUnit: 'm', kind: 'param', path: ['initial', 'u1'], group: 'initial', sym: 'u₁(0)', label: 'initial displacement of mass 1', min: -2, max: 2, scale: 'lin' },
+  { name: 'u2', siUnit: 'm', kind: 'param', path: ['initial', 'u2'], group: 'initial', sym: 'u₂(0)', label: 'initial displacement of mass 2', min: -2, max: 2, scale: 'lin' },
+  { name: 'v1', siUnit: 'm/s', kind: 'param', path: ['initial', 'v1'], group: 'initial', sym: 'du₁/dt(0)', label: 'initial velocity of mass 1', min: -1, max: 1, scale: 'lin' },
+  { name: 'v2', siUnit: 'm/s', kind: 'param', path: ['initial', 'v2'], group: 'initial', sym: 'du₂/dt(0)', label: 'initial velocity of mass 2', min: -1, max: 1, scale: 'lin' },
   { name: 'dt', kind: 'setting', group: 'numerics', sym: 'dt', label: 'integration time step (manual; the period is split into whole steps)', min: 1e-5, max: 1, scale: 'log' },
   { name: 'periods', kind: 'ui', group: 'numerics', sym: 'N', label: 'excitation periods simulated for the time histories', min: 1, max: 200, scale: 'int', def: 20 },
   { name: 'max-periods', kind: 'setting', group: 'numerics', sym: 'N_max', label: 'most periods allowed to reach the steady state', min: 10, max: 100000, scale: 'logint' },
-  { name: 'omega-min', kind: 'ui', group: 'sweep', sym: 'ω_min', label: 'lowest ω of the curves', min: 0.01, max: 10, scale: 'log', def: 0.05 },
-  { name: 'omega-max', kind: 'ui', group: 'sweep', sym: 'ω_max', label: 'highest ω of the curves', min: 0.02, max: 20, scale: 'log', def: 5 },
+  { name: 'omega-min', units: 'paper', kind: 'ui', group: 'sweep', sym: 'ω_min', label: 'lowest ω of the curves', min: 0.01, max: 10, scale: 'log', def: 0.05 },
+  { name: 'omega-max', units: 'paper', kind: 'ui', group: 'sweep', sym: 'ω_max', label: 'highest ω of the curves', min: 0.02, max: 20, scale: 'log', def: 5 },
   { name: 'omega-points', kind: 'ui', group: 'sweep', sym: 'points', label: 'number of ω points of the refined curves', min: 5, max: 1000, scale: 'logint', def: 120 },
+  // A real drive in SI (issue 12), shown instead of the paper's parameters when the unit
+  // system is 'si'; the engine converts them (units.js). The sliders span real drives: grams
+  // to kilograms, hertz to hundreds of hertz; the fields take any value the engine accepts.
+  { name: 'freq', kind: 'freq', units: 'si', group: 'excitation', sym: 'f', unit: 'Hz', label: 'excitation frequency (ω = 2πf)', min: 0.1, max: 1000, scale: 'log', def: SI.freq },
+  { name: 'F0', kind: 'drive', units: 'si', group: 'excitation', sym: 'F₀', unit: 'N', label: 'amplitude of the excitation force F₀·sin 2πft', min: 0.001, max: 1000, scale: 'log0', def: SI.drive.F0 },
+  { name: 'm1', kind: 'drive', units: 'si', group: 'mass1', sym: 'm₁', unit: 'kg', label: 'vibrating mass', min: 0.001, max: 10, scale: 'log', def: SI.drive.m1 },
+  { name: 'k', kind: 'drive', units: 'si', group: 'mass1', sym: 'k', unit: 'N/m', label: 'spring stiffness', min: 1, max: 1e6, scale: 'log0', def: SI.drive.k },
+  { name: 'c1', kind: 'drive', units: 'si', group: 'mass1', sym: 'c₁', unit: 'N·s/m', label: 'viscous friction of the vibrating mass', min: 1e-4, max: 1000, scale: 'log0', def: SI.drive.c1 },
+  { name: 'm2', kind: 'drive', units: 'si', group: 'mass2', sym: 'm₂', unit: 'kg', label: 'driven body', min: 0.001, max: 100, scale: 'log', def: SI.drive.m2 },
+  { name: 'c2', kind: 'drive', units: 'si', group: 'mass2', sym: 'c₂', unit: 'N·s/m', label: 'viscous friction of the driven body', min: 1e-4, max: 1000, scale: 'log0', def: SI.drive.c2 },
+  { name: 'F2', kind: 'drive', units: 'si', group: 'mass2', sym: 'F₂', unit: 'N', label: 'constant force on the driven body (< 0: a load resisting the drive)', min: -5, max: 5, scale: 'lin', def: SI.drive.F2 },
+  { name: 'clambda', kind: 'drive', units: 'si', group: 'coupling', sym: 'c_λ', unit: 'N·s/m', label: 'damping of the one-way coupling (penalty, λ = c_λ/m₁)', min: 0.01, max: 1e6, scale: 'log0', def: SI.drive.clambda },
+  { name: 'freq-min', kind: 'ui', units: 'si', group: 'sweep', sym: 'f_min', unit: 'Hz', label: 'lowest f of the curves', min: 0.01, max: 1000, scale: 'log', def: SI.range[0] },
+  { name: 'freq-max', kind: 'ui', units: 'si', group: 'sweep', sym: 'f_max', unit: 'Hz', label: 'highest f of the curves', min: 0.1, max: 10000, scale: 'log', def: SI.range[1] },
+  { name: 'target-speed', kind: 'ui', units: 'si', group: 'target', sym: 'v*', unit: 'm/s', label: 'required mean speed of the driven body (0: no target)', min: 1e-5, max: 1, scale: 'log0', def: 0 },
+  { name: 'target-load', kind: 'mirror', units: 'si', group: 'target', sym: 'load', unit: 'N', label: 'the load it must carry, −F₂ (sets F₂)', min: -5, max: 5, scale: 'lin', def: -SI.drive.F2 },
 ];
 
-/** The fieldsets, in display order, with their legends. */
+/** The fieldsets, in display order, with their legends (and, where it differs, their legend in SI). */
 export const GROUPS = [
-  ['excitation', 'Excitation of mass 1'],
-  ['mass1', 'Mass 1 — the vibrating mass (unit mass)'],
-  ['mass2', 'Mass 2 — the translating mass'],
+  ['excitation', 'Excitation of mass 1', 'Excitation F₀·sin 2πft of the vibrating mass'],
+  ['mass1', 'Mass 1 — the vibrating mass (unit mass)', 'Mass 1 — the vibrating mass m₁ on its spring'],
+  ['mass2', 'Mass 2 — the translating mass', 'Mass 2 — the driven body'],
   ['coupling', 'One-way coupling (acts while du₁/dt > du₂/dt)'],
-  ['initial', 'Initial conditions (eq. 14)'],
+  ['initial', 'Initial conditions (eq. 14)', 'Initial conditions (m, m/s)'],
   ['numerics', 'Numerics'],
-  ['sweep', 'Characteristic curves (ω range)'],
+  ['sweep', 'Characteristic curves (ω range)', 'Characteristic curves (f range, Hz)'],
+  ['target', 'Design target (a required speed against a load)'],
 ];
+
+/** Fieldsets shown in one unit system only. */
+export const GROUP_UNITS = { target: 'si' };
 
 /** Choices that are not numbers, with their defaults; they live in the URL hash too. */
 export const FLAGS = {
@@ -56,6 +107,8 @@ export const FLAGS = {
   periodsAuto: true, // the time history's length chosen by the page (AUTO_HISTORY_STEPS)
   log: true,
   rule: 'located', // 'located' | 'stepstart'
+  units: 'paper', // 'paper' | 'si' (units.js)
+  targetBy: 'power', // the best frequency for a target: 'power' (least input power) | 'eta' (largest |η|)
 };
 
 /**

@@ -11,6 +11,7 @@
 import { AUTO_HISTORY_STEPS, EXACT_HISTORY_SAMPLES, MAX_HISTORY_SAMPLES, control } from './defs.js';
 import { defaultState, paramsOf, settingsOf } from './state.js';
 import { comparisonOf, curveRuns, curvesApart, usesExact } from './runs.js';
+import { SI_CURVE } from './units.js';
 
 /** Whether `e` is a trap of the WebAssembly instance rather than an error the engine returned. */
 export const isTrap = (e) => typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
@@ -53,6 +54,8 @@ export class Engine {
     this.onTrap = onTrap;
     this.traps = 0;
     this.sim = new wasm.Simulator();
+    /** The unit system each Simulator labels its time histories in (drawHistory). */
+    this.chartUnits = new WeakMap();
     /**
      * The Simulator the curves are drawn with when they are not the main run's (runs.js,
      * `curvesApart`): the exact curves beside Newmark's read-outs. Its marker and legend names
@@ -196,8 +199,16 @@ export class Engine {
     return this.call((sim) => sim.settings());
   }
 
-  drawHistory(canvases, from, to) {
-    return this.call((sim) => sim.draw_history(...canvases, from, to));
+  /** Draws the time histories, labelled in unit system `units` (the paper's by default). */
+  drawHistory(canvases, from, to, units = 'paper') {
+    return this.call((sim) => {
+      // A new Simulator labels them in the paper's terms: it is told only of a change.
+      if ((this.chartUnits.get(sim) ?? 'paper') !== units) {
+        sim.set_chart_units(units);
+        this.chartUnits.set(sim, units);
+      }
+      return sim.draw_history(...canvases, from, to);
+    });
   }
 
   drawPhase(canvas) {
@@ -222,9 +233,10 @@ export class Engine {
    * result, or null for empty charts), by the Simulator of the curves' runs: the main one, or
    * one of their own set to the same state (its characteristics give the marker). Should the
    * engine refuse that one, the main Simulator draws: the curves stay right, only their marker
-   * is the main run's.
+   * is the main run's. With `si` (units.js' `curvesSi`, for a state in SI) they are drawn
+   * against f in Hz in SI values, with the design target's marks.
    */
-  drawCurves(s, canvases, curves, log) {
+  drawCurves(s, canvases, curves, log, si = null) {
     const empty = new Float64Array(0);
     this.call((main) => {
       let sim = main;
@@ -236,6 +248,15 @@ export class Engine {
         }
       }
       for (const [kind, canvas] of Object.entries(canvases)) {
+        if (si) {
+          // A real drive (issue 12): against f in Hz, the engine's SI values (units.js,
+          // `curvesSi`), the design target's bands and best frequency marked.
+          const field = SI_CURVE[kind];
+          const values = curves ? si.primary[field] : empty;
+          const overlay = curves && si.overlay ? si.overlay[field] : empty;
+          sim.draw_curve_si(canvas, kind, curves ? si.primary.freq_hz : empty, values, overlay, log, s.m1, Float64Array.from(si.bands.flat()), si.target?.best?.freq);
+          continue;
+        }
         sim.draw_curve(canvas, kind, curves ? curves.omegas : empty, curves ? curves.primary[kind] : empty, curves?.overlay ? curves.overlay[kind] : empty, log);
       }
     });

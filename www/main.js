@@ -12,7 +12,7 @@
  * shows the message.
  */
 import init, * as wasm from './pkg/vibromotor.js';
-import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, control } from './defs.js';
+import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, DRIVE_PRESETS, control } from './defs.js';
 import { settingsOf, paramsOf, encodeHash, linkState, linkStateByParts, pageCheck } from './state.js';
 import { Engine, isTrap } from './engine.js';
 import { Edits } from './edit.js';
@@ -23,7 +23,8 @@ import { Schematic } from './schematic.js';
 import { HistoryCursors } from './cursors.js';
 import { addPngButtons } from './export.js';
 import { fit, wireAnimation, wireExports, wireShare, watchPixelRatio, HashWriter } from './wiring.js';
-import { showReadouts, showWarnings, showLinkNotice, showMethod, fmt, SweepStatus } from './readouts.js';
+import { showReadouts, showPerformance, watts, showWarnings, showLinkNotice, showMethod, fmt, SweepStatus } from './readouts.js';
+import * as units from './units.js';
 import { curveRuns, historyRuns, namesOf, oneComparison } from './runs.js';
 import { Presentation } from './presentation.js';
 import { MapPanel } from './map-panel.js';
@@ -114,6 +115,9 @@ export async function start() {
   function attempt(next, changed) {
     let r;
     try {
+      // In SI the engine derives the paper's parameters from the drive (units.js): an
+      // unphysical drive is refused here, with the quantity and its unit named.
+      next = units.resolve(next, changed, wasm);
       r = run(next);
     } catch (e) {
       // The simulator drops its results with its inputs, so the state in effect is run
@@ -132,6 +136,8 @@ export async function start() {
     overlayNote = null; // said once, for the edit that made it
     redrawAll();
     dirty.hash = true;
+    // The target's load is F₂ shown again (units.js): an edit of one shows in the other.
+    for (const [a, b] of [['F2', 'target-load'], ['target-load', 'F2']]) if (changed.includes(a)) edits.view?.show(b, state[b]);
     if (changed.some((n) => !CURVE_NEUTRAL.has(n))) startCurves();
     mapPanel.refresh({ patient: sliding });
     refreshPanel();
@@ -140,7 +146,9 @@ export async function start() {
 
   const labelOf = (name) => {
     const c = control(name);
-    return c ? `${c.sym} — ${c.label}` : name;
+    if (!c) return name;
+    const unit = c.unit ?? (state.units === 'si' ? c.siUnit : undefined);
+    return `${c.sym}${unit ? ` (${unit})` : ''} — ${c.label}`;
   };
 
   // The page's own figure for the issue's "slider input → time histories redrawn": the
@@ -170,6 +178,16 @@ export async function start() {
     el('option', { value: 'located', text: 'located: steps split where du₁/dt − du₂/dt changes sign' }),
     el('option', { value: 'stepstart', text: 'step start: coupling fixed for each whole step' }),
   );
+  // The design target's form (issue 12): its speed and load are controls (defs.js); how the
+  // best frequency is chosen, the answer in words and a button to go there are the page's.
+  const targetBy = el(
+    'select',
+    { id: 'param-target-by' },
+    el('option', { value: 'power', text: 'the least input power' }),
+    el('option', { value: 'eta', text: 'the highest efficiency |η|' }),
+  );
+  const targetResult = el('p', { id: 'target-result', class: 'target-result', role: 'status', 'aria-live': 'polite' });
+  const targetGo = el('button', { type: 'button', id: 'target-go', hidden: '', text: 'Go to the best frequency' });
   // Said where the disabled controls are: the exact method has nothing for them to set.
   const exactNote = el('p', { id: 'numerics-exact-note', class: 'info', text: 'The exact integrator takes no time step: dt and the switching rule apply to Newmark’s method only.' });
   const edits = new Edits({ getState: () => state, attempt, view: null, labelOf });
@@ -181,7 +199,8 @@ export async function start() {
     onEscape: (name) => edits.escape(name),
     onReset: (name) => (name === 'periods' ? applyState({ ...state, periodsAuto: true }, ['periods']) : edits.set(name, defaults[name])),
     extras: {
-      mass1: [el('label', { class: 'check' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
+      mass1: [el('label', { class: 'check paper-only' }, sameH, ' same friction h₁ = h₂ = h (as in the paper)')],
+      target: [el('label', { class: 'select' }, 'Best frequency: ', targetBy), targetResult, targetGo],
       numerics: [
         exactNote,
         el('label', { class: 'check' }, dtAuto, ' automatic time step (recommended)'),
@@ -201,6 +220,26 @@ export async function start() {
   logX.addEventListener('change', () => applyState({ ...state, log: logX.checked }, ['log']));
   periodsAuto.addEventListener('change', () => applyState({ ...state, periodsAuto: periodsAuto.checked }, ['periods']));
   rule.addEventListener('change', () => applyState({ ...state, rule: rule.value }, ['rule']));
+  targetBy.addEventListener('change', () => applyState({ ...state, targetBy: targetBy.value }, ['targetBy']));
+  targetGo.addEventListener('click', () => {
+    const freq = Number(targetGo.dataset.freq);
+    if (freq > 0) applyState({ ...state, freq }, ['freq']);
+  });
+  // The unit system: a switch converts once (units.js), so the physical state is the same;
+  // a switch back with nothing edited restores the fields left behind exactly (`memo`).
+  let unitsMemo = null;
+  $('units').addEventListener('change', (e) => {
+    let switched;
+    try {
+      switched = units.switchUnits(state, e.target.value, unitsMemo, wasm);
+    } catch (err) {
+      refusal = `Switching the units was refused: ${engine.messageOf(err)}. The previous values stay in effect.`;
+      dirty.warnings = true;
+      syncAll();
+      return;
+    }
+    if (!applyState(switched.state, ['units'])) unitsMemo = switched.memo;
+  });
   // One overlay at a time: "both" in one select ends the other's (runs.js), and says so.
   const overlayChoice = (field) => (e) => {
     const { state: next, note } = oneComparison({ ...state, [field]: e.target.value }, state);
@@ -234,6 +273,9 @@ export async function start() {
     $('param-model').value = state.model;
     $('param-method').value = state.method;
     $('param-window').value = String(state.window);
+    $('units').value = state.units;
+    targetBy.value = state.targetBy;
+    showSystem();
     mapPanel.sync();
     refreshPanel();
   }
@@ -264,6 +306,16 @@ export async function start() {
     showMethod($('curves-method'), state);
   }
 
+  /** Shows the controls, read-outs and notes of the state's unit system (style.css hides the rest). */
+  function showSystem() {
+    document.documentElement.dataset.units = state.units;
+    panel.system(state.units);
+    const preset = units.presetOf(state, DRIVE_PRESETS);
+    $('units-note').textContent = preset
+      ? DRIVE_PRESETS[preset].note
+      : 'A real drive in SI: masses in kg, k in N/m, dampings in N·s/m, forces in N (F₂ < 0 resists the drive), f in Hz; the engine maps it exactly onto the paper’s model.';
+  }
+
   // Presets: the paper's parameters keep the page's other choices; the figures set ω too.
   const paperParams = (s) => {
     const out = { ...s };
@@ -273,6 +325,12 @@ export async function start() {
   $('preset-defaults').addEventListener('click', () => applyState(paperParams(state), ['mu']));
   $('preset-fig1').addEventListener('click', () => applyState({ ...paperParams(state), omega: 0.1 }, ['mu']));
   $('preset-fig2').addEventListener('click', () => applyState({ ...paperParams(state), omega: 3 }, ['mu']));
+  // The real drives (defs.js, DRIVE_PRESETS) switch to SI and set the drive.
+  for (const key of Object.keys(DRIVE_PRESETS)) {
+    $(`preset-${key}`).addEventListener('click', () => {
+      if (!applyState(units.presetState(state, DRIVE_PRESETS[key]), ['m1'])) unitsMemo = null;
+    });
+  }
   wireShare(() => state);
   const guide = wireGuide({ defaults, applyState, settings: engine.settings() });
 
@@ -321,7 +379,7 @@ export async function start() {
       log: state.log,
       coarse: COARSE_POINTS,
       // What the curves are of, for their CSV: the state may have moved on when it is saved.
-      label: { hash: encodeHash(state), names: namesOf(runs), runs },
+      label: { hash: encodeHash(state), names: namesOf(runs), runs, m1: state.m1 },
     }, { patient: sliding });
   }
 
@@ -341,18 +399,29 @@ export async function start() {
   function restoreFromHash(text = location.hash) {
     edits.end();
     refusal = null;
-    const check = (name, s) => (name === 'map' ? mapPanel.check(s) : pageCheck(name, s[name], s) ?? engine.check(s));
+    // A link in SI holds the drive: its values are checked, and the state run, as the
+    // engine's conversion of the drive (units.js), which refuses an unphysical one.
+    const engineCheck = (name, s) => {
+      try {
+        return engine.check(units.resolve(s, [name], wasm));
+      } catch (e) {
+        return engine.messageOf(e);
+      }
+    };
+    const check = (name, s) => (name === 'map' ? mapPanel.check(s) : pageCheck(name, s[name], s) ?? engineCheck(name, s));
     const link = linkState(text, defaults, check);
-    if (attempt(link.next, ['mu'])) {
+    const whole = link.next.units === 'si' ? ['m1'] : ['mu'];
+    if (attempt(link.next, whole)) {
       const runs = (s) => {
         try {
-          run(s);
+          run(units.resolve(s, s.units === 'si' ? ['m1'] : ['mu'], wasm));
           return null;
         } catch (e) {
           return engine.refusalOf(e, s);
         }
       };
-      attempt(linkStateByParts(link, defaults, runs), ['mu']);
+      const parts = linkStateByParts(link, defaults, runs);
+      attempt(parts, parts.units === 'si' ? ['m1'] : ['mu']);
     }
     showLinkNotice($('url-notice'), link.bad, labelOf);
     dirty.warnings = true;
@@ -441,7 +510,7 @@ export async function start() {
       const h = result.summary;
       const period = (2 * Math.PI) / state.omega;
       const from = state.window === 'all' ? 0 : Math.max(0, h.t_end - Number(state.window) * period);
-      const [left, right] = engine.drawHistory(HISTORY_IDS.map($), from, h.t_end);
+      const [left, right] = engine.drawHistory(HISTORY_IDS.map($), from, h.t_end, state.units);
       drew = true;
       cursors.drawn({ left, right, from, to: h.t_end });
       const how = state.periodsAuto ? ' (automatic N)' : '';
@@ -455,11 +524,18 @@ export async function start() {
       }
       // The exact motion has no time step: its samples are evaluations at evenly spaced t.
       const step = state.method === 'exact' ? 'exact motion, no time step' : `time step ${fmt(h.dt)}`;
-      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}: ${state.periods} periods${how} of T = 2π/ω = ${fmt(period)}, ${step}, ${h.samples} samples shown`;
+      // In SI the times are seconds (the engine's time is the drive's, unscaled).
+      const [sec, T] = state.units === 'si' ? [' s', 'T = 1/f'] : ['', 'T = 2π/ω'];
+      const stepped = state.method === 'exact' ? step : `${step}${sec}`;
+      $('history-info').textContent = `simulated 0 ≤ t ≤ ${fmt(h.t_end)}${sec}: ${state.periods} periods${how} of ${T} = ${fmt(period)}${sec}, ${stepped}, ${h.samples} samples shown`;
     }
     if (dirty.readouts && result) {
       dirty.readouts = false;
       showReadouts(result, state);
+      if (state.units === 'si') {
+        const c = result.chars;
+        showPerformance(wasm.performance(state.omega, c.mean_v2, c.a_n, c.a_v, c.eta, state.m1));
+      }
     }
     if (dirty.hash) {
       dirty.hash = false;
@@ -482,13 +558,14 @@ export async function start() {
       // The marker's values, the ω, the axis and the sweep: the curves change only with these.
       const c = result.chars;
       const o = result.overlayChars;
-      const key = JSON.stringify([state.omega, state.log, state.model, state.method, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta]);
+      const key = JSON.stringify([state.omega, state.log, state.model, state.method, c.mean_v2, c.a_n, c.a_v, c.eta, o?.mean_v2, o?.a_n, o?.a_v, o?.eta, state.units, state.m1, state['target-speed'], state.targetBy, state.F2]);
       const size = Object.values(CURVE_IDS).map((id) => `${$(id).width}x${$(id).height}`).join();
       if (key !== curvesKey?.key || curves !== curvesKey?.curves || size !== curvesKey?.size) {
         curvesKey = null; // set again only once all four are drawn
         $('export-sweep-csv').disabled = !curves;
         const canvases = Object.fromEntries(Object.entries(CURVE_IDS).map(([kind, id]) => [kind, $(id)]));
-        engine.drawCurves(state, canvases, curves, curves ? curves.log : state.log);
+        const si = state.units === 'si' ? showTarget() : null;
+        engine.drawCurves(state, canvases, curves, curves ? curves.log : state.log, si);
         curvesKey = { key, curves, size };
         drew = true;
       }
@@ -504,6 +581,23 @@ export async function start() {
       dirty.warnings = false;
       warn();
     }
+  }
+
+  /**
+   * The SI curves and the design target's answer (#target-result; `data-freq` the best
+   * frequency at full precision, `data-met` whether any frequency meets it), for the curves in
+   * hand; returns what engine.drawCurves draws in SI.
+   */
+  function showTarget() {
+    const si = curves ? units.curvesSi(curves, state, wasm) : { primary: null, overlay: null, bands: [], target: null };
+    const best = si.target?.best;
+    targetResult.textContent = units.targetText(curves ? si.target : null, state, fmt, curves?.stage, watts);
+    targetResult.dataset.met = String(Boolean(best));
+    targetResult.dataset.freq = best ? String(best.freq) : '';
+    targetGo.hidden = !best;
+    targetGo.dataset.freq = best ? String(best.freq) : '';
+    if (best) targetGo.textContent = `Go to f = ${fmt(best.freq)} Hz`;
+    return si;
   }
 
   function warn() {

@@ -58,6 +58,29 @@ export function showReadouts(result, state) {
 }
 
 /**
+ * The SI read-outs of a real drive (issue 12) from the engine's `performance` at the current
+ * state: mean speed (m/s), useful and input power (W), each `data-value` in SI base units at
+ * full precision; η is the paper's read-out (#out-eta), the same number in both systems.
+ */
+export function showPerformance(p) {
+  put('out-speed', p.speed_m_s, `${fmt(p.speed_m_s)} m/s`);
+  put('out-power', p.power_w, watts(p.power_w));
+  put('out-input-power', p.input_power_w, watts(p.input_power_w));
+}
+
+/**
+ * A power's text with an SI prefix (µW to kW), four significant digits: a drive's powers span
+ * microwatts (a capsule) to watts, and "7.645 mW" reads at a glance where "0.007645 W" does
+ * not (and fits the presentation mode's narrow read-outs). `data-value` stays in W.
+ */
+export function watts(x) {
+  const a = Math.abs(x);
+  if (!Number.isFinite(x) || a === 0) return `${fmt(x)} W`;
+  const [scale, prefix] = a >= 1e3 ? [1e3, 'k'] : a >= 1 ? [1, ''] : a >= 1e-3 ? [1e-3, 'm'] : a >= 1e-6 ? [1e-6, 'µ'] : [1, ''];
+  return `${fmt(x / scale)} ${prefix}W`;
+}
+
+/**
  * Newmark's relative error against the exact method at the current state (#box-newmark-error),
  * shown while Newmark's method gives the read-outs: the worst of v̄₂, A_v and η, and each.
  */

@@ -15,7 +15,7 @@ export function defaultState(engineParams, engineSettings, engineOmega) {
   for (const c of CONTROLS) {
     if (c.kind === 'param') s[c.name] = c.path.reduce((o, k) => o[k], engineParams);
     else if (c.kind === 'omega') s[c.name] = engineOmega;
-    else if (c.kind === 'ui') s[c.name] = c.def;
+    else if ('def' in c) s[c.name] = c.def; // the page's own values, and the SI drive's (defs.js)
   }
   // A manual dt starts from a value safely under the paper's chatter bound (about 0.013).
   s.dt = 0.005;
@@ -56,10 +56,21 @@ export function settingsOf(s, { mainThread = true, run = mainRun(s) } = {}) {
   return out;
 }
 
-/** The state as a URL hash, e.g. "#omega=0.1&mu=2&…&model=penalty". */
+/**
+ * Whether a control's value is the state's own in its unit system, and so linked: each system
+ * links only its own fields (the other system's are derived from them, or wait unused), and
+ * the target's load is F₂ shown again. A paper link is thus exactly what it was before SI.
+ */
+export const linked = (c, s) => c.kind !== 'mirror' && (!c.units || c.units === (s.units ?? 'paper'));
+
+/** The state as a URL hash, e.g. "#omega=0.1&mu=2&…&model=penalty" (with "&units=si…" in SI). */
 export function encodeHash(s) {
   const q = new URLSearchParams();
-  for (const c of CONTROLS) q.set(c.name, String(s[c.name]));
+  for (const c of CONTROLS) if (linked(c, s)) q.set(c.name, String(s[c.name]));
+  if (s.units === 'si') {
+    q.set('units', 'si');
+    q.set('target-by', s.targetBy);
+  }
   q.set('model', s.model);
   q.set('method', s.method);
   q.set('dt-auto', s.dtAuto ? '1' : '0');
@@ -79,7 +90,7 @@ export function encodeHash(s) {
 export const MAX_HASH_LENGTH = 4000;
 
 /** Link keys besides the controls' names. */
-const FLAG_FIELDS = ['model', 'method', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto'];
+const FLAG_FIELDS = ['model', 'method', 'rule', 'dt-auto', 'same-h', 'log', 'window', 'periods-auto', 'units', 'target-by'];
 
 /**
  * Reads a hash into { values, texts, bad }: `values` holds each well-formed field, `bad` lists
@@ -131,6 +142,8 @@ export function decodeHash(hash) {
   choice('model', 'model', ['penalty', 'clutch', 'both']);
   choice('method', 'method', METHODS);
   choice('rule', 'rule', ['located', 'stepstart']);
+  choice('units', 'units', ['paper', 'si']);
+  choice('target-by', 'targetBy', ['power', 'eta']);
   bool('dt-auto', 'dtAuto');
   bool('same-h', 'sameH');
   bool('log', 'log');
@@ -154,7 +167,7 @@ export function decodeHash(hash) {
 const PARTS_TIME = 1500;
 
 /** The page's flags that a link may hold, besides the controls' values. */
-const FLAG_KEYS = ['model', 'method', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto'];
+const FLAG_KEYS = ['model', 'method', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto', 'units', 'targetBy'];
 
 /** Two frictions that differ cannot be "the same friction". */
 const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
@@ -247,6 +260,12 @@ export function pageCheck(name, v, s) {
       return v > 0 ? (v < s['omega-max'] ? null : `must be below ω_max = ${s['omega-max']}, got ${v}`) : `must be > 0, got ${v}`;
     case 'omega-max':
       return v > s['omega-min'] ? null : `must be above ω_min = ${s['omega-min']}, got ${v}`;
+    case 'freq-min':
+      return v > 0 ? (v < s['freq-max'] ? null : `must be below f_max = ${s['freq-max']} Hz, got ${v} Hz`) : `must be > 0 Hz, got ${v} Hz`;
+    case 'freq-max':
+      return v > s['freq-min'] ? null : `must be above f_min = ${s['freq-min']} Hz, got ${v} Hz`;
+    case 'target-speed':
+      return v >= 0 ? null : `must be ≥ 0 m/s (0: no target), got ${v} m/s`;
     default:
       return null;
   }

@@ -21,6 +21,22 @@ pub const QUANTITIES: [(&str, &str); 5] = [
     ),
 ];
 
+/// The same quantities of a real drive in SI (issue 12): the engine's times are seconds and
+/// its lengths metres, unscaled, so only the labels change.
+pub const QUANTITIES_SI: [(&str, &str); 5] = [
+    (
+        "u1 — displacement of mass 1, the vibrating mass (m)",
+        "u1 (m)",
+    ),
+    ("u2 — displacement of mass 2, the driven body (m)", "u2 (m)"),
+    ("du1/dt — velocity of mass 1 (m/s)", "du1/dt (m/s)"),
+    ("du2/dt — velocity of mass 2 (m/s)", "du2/dt (m/s)"),
+    (
+        "du1/dt − du2/dt — relative velocity, m/s (shaded: coupling engaged)",
+        "du1/dt − du2/dt (m/s)",
+    ),
+];
+
 /// A series sampled at times `t`.
 #[derive(Debug, Clone, Copy)]
 pub struct Series<'a> {
@@ -37,6 +53,8 @@ pub struct TimeChart<'a> {
     pub title: &'a str,
     /// The short y-axis label, e.g. "u1".
     pub y_desc: &'a str,
+    /// The x-axis label: "t", or "t (s)" for a real drive.
+    pub x_desc: &'a str,
     /// The selected model's series.
     pub primary: Series<'a>,
     /// Whether the coupling is engaged at each sample of the primary series.
@@ -126,7 +144,7 @@ pub fn draw<DB: DrawingBackend>(
     draw_mesh(
         &mut cc,
         theme,
-        ("t", chart.y_desc),
+        (chart.x_desc, chart.y_desc),
         (8, 5),
         (to - from, y1 - y0),
     )?;

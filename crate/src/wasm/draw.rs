@@ -10,7 +10,7 @@ use super::convert::{js_message, run_name};
 use super::map::read_spec;
 use super::Simulator;
 use crate::charts::curve::{self, Curve, Kind, Target, Units};
-use crate::charts::history::{self as time_chart, Series, TimeChart, QUANTITIES};
+use crate::charts::history::{self as time_chart, Series, TimeChart, QUANTITIES, QUANTITIES_SI};
 use crate::charts::map::{self, MapChart};
 use crate::charts::phase::{self, Orbit};
 use crate::charts::{backend, failed, value, Area, Canvas, ChartError, Theme};
@@ -56,6 +56,21 @@ type Panel<'a> = (
 
 #[wasm_bindgen]
 impl Simulator {
+    /// Labels the time histories in unit system `units`: "paper" (the paper's terms) or "si"
+    /// (t in s, u₁ and u₂ in m, the velocities in m/s — the same numbers, for a real drive).
+    pub fn set_chart_units(&mut self, units: &str) -> Result<(), JsValue> {
+        self.si_labels = match units {
+            "paper" => false,
+            "si" => true,
+            other => {
+                return Err(js_message(&format!(
+                    "units must be \"paper\" or \"si\", got \"{other}\""
+                )))
+            }
+        };
+        Ok(())
+    }
+
     /// Draws the five time histories of the paper's Fig. 1–2 (u1, u2, du1/dt, du2/dt and
     /// du1/dt − du2/dt) on five canvases over the window [t_from, t_to], the coupling's engaged
     /// intervals shaded and the overlaid model, if any, in a second colour. Returns the plotting
@@ -80,7 +95,12 @@ impl Simulator {
         let rel =
             |h: &History| -> Vec<f64> { h.v1.iter().zip(&h.v2).map(|(a, b)| a - b).collect() };
         let (hw, ow) = (rel(h), o.map(rel));
-        let [u1_q, u2_q, v1_q, v2_q, w_q] = QUANTITIES;
+        let (quantities, x_desc) = if self.si_labels {
+            (QUANTITIES_SI, "t (s)")
+        } else {
+            (QUANTITIES, "t")
+        };
+        let [u1_q, u2_q, v1_q, v2_q, w_q] = quantities;
         let charts: [Panel; 5] = [
             (u1, u1_q, &h.u1, o.map(|o| &o.u1[..])),
             (u2, u2_q, &h.u2, o.map(|o| &o.u2[..])),
@@ -97,6 +117,7 @@ impl Simulator {
             let chart = TimeChart {
                 title,
                 y_desc,
+                x_desc,
                 primary: Series { t: &h.t, y },
                 engaged: &h.engaged,
                 overlay,

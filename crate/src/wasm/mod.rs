@@ -96,6 +96,8 @@ pub struct Simulator {
     exact: Option<Characteristics>,
     orbit: Option<History>,
     overlay_orbit: Option<History>,
+    /// Whether the time histories are labelled in SI (s, m, m/s) rather than the paper's terms.
+    si_labels: bool,
 }
 
 /// What is computed beside the run itself, for overlaid charts.
@@ -180,6 +182,7 @@ impl Simulator {
             exact: None,
             orbit: None,
             overlay_orbit: None,
+            si_labels: false,
         }
     }
 

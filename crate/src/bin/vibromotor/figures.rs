@@ -148,6 +148,7 @@ fn history_figure(
         .map(|(y, ((_, y_desc), title))| TimeChart {
             title,
             y_desc,
+            x_desc: "t",
             primary: Series { t: &h.t, y },
             engaged: &h.engaged,
             overlay: None,

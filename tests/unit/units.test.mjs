@@ -1,0 +1,163 @@
+// The unit systems (www/units.js, issue 12) with a stand-in for the engine's conversion: the
+// page converts no number itself, so the stand-in's arithmetic (the mapping of the issue) is
+// only what the logic is checked against; the real conversion is the engine's, tested in Rust
+// and against the native CLI by tests/e2e/units.spec.mjs.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { DRIVE_PRESETS } from '../../www/defs.js';
+import { defaultState, encodeHash, linkState, pageCheck } from '../../www/state.js';
+import { resolve, switchUnits, targetBands, bestFor, targetText, curvesSi, presetOf, presetState, paperOf } from '../../www/units.js';
+import { watts, fmt } from '../../www/readouts.js';
+
+/** The engine's conversion, as the issue defines it (μ = m₂/m₁, h = c/m₁, n₁ = √(k/m₁), …). */
+const conv = {
+  drive_params(d) {
+    if (!(d.m1 > 0)) throw new Error(`m1 must be > 0 kg, got ${d.m1}`);
+    if (!(d.k >= 0)) throw new Error(`k must be ≥ 0 N/m, got ${d.k}`);
+    return { mu: d.m2 / d.m1, h1: d.c1 / d.m1, h2: d.c2 / d.m1, n1: Math.sqrt(d.k / d.m1), a: d.F0 / d.m1, f2: d.F2 / d.m1, lambda: d.clambda / d.m1, initial: d.initial };
+  },
+  drive_of(p, m1) {
+    return { m1, m2: p.mu * m1, k: p.n1 * p.n1 * m1, c1: p.h1 * m1, c2: p.h2 * m1, clambda: p.lambda * m1, F0: p.a * m1, F2: p.f2 * m1, initial: p.initial };
+  },
+  omega_of_freq(f) {
+    if (!(f > 0)) throw new Error(`f must be > 0 Hz, got ${f}`);
+    return 2 * Math.PI * f;
+  },
+  freq_of_omega: (w) => w / (2 * Math.PI),
+  performance_packed(omegas, v, an, av, eta, m1) {
+    const n = omegas.length;
+    const out = new Float64Array(6 * n);
+    for (let i = 0; i < n; i++) {
+      const f = omegas[i] / (2 * Math.PI);
+      [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
+    }
+    return out;
+  },
+};
+
+const PAPER = { mu: 2, h1: 0.1, h2: 0.1, n1: 1, a: 0.5, f2: 0.001, lambda: 100, initial: { u1: 0, u2: 0, v1: 0.05, v2: 0.15 } };
+const DEFAULTS = defaultState(PAPER, { max_periods: 5000 }, 0.1);
+
+test('the default state holds the paper’s system and, waiting, the in-pipe robot in SI', () => {
+  assert.equal(DEFAULTS.units, 'paper');
+  assert.equal(DEFAULTS.m1, DRIVE_PRESETS.pipe.drive.m1);
+  assert.equal(DEFAULTS.freq, DRIVE_PRESETS.pipe.freq);
+  assert.equal(DEFAULTS['target-load'], -DEFAULTS.F2);
+  assert.equal(resolve(DEFAULTS, ['mu'], conv), DEFAULTS, 'the paper’s system is taken as it is');
+});
+
+test('in SI the drive is the truth: an edit derives the paper’s parameters, the load sets F₂', () => {
+  const si = resolve({ ...DEFAULTS, units: 'si', m2: 0.2 }, ['m2'], conv);
+  assert.equal(si.mu, 0.2 / DEFAULTS.m1);
+  assert.equal(si.n1, Math.sqrt(DEFAULTS.k / DEFAULTS.m1));
+  assert.equal(si.omega, 2 * Math.PI * DEFAULTS.freq);
+  assert.equal(si['omega-max'], 2 * Math.PI * DEFAULTS['freq-max']);
+  assert.equal(si.sameH, false, 'c₁ ≠ c₂ is no "same friction"');
+  const loaded = resolve({ ...si, 'target-load': 0.2 }, ['target-load'], conv);
+  assert.equal(loaded.F2, -0.2);
+  assert.equal(loaded.f2, -0.2 / DEFAULTS.m1);
+  assert.throws(() => resolve({ ...si, m1: 0 }, ['m1'], conv), /m1 must be > 0 kg/);
+  assert.throws(() => resolve({ ...si, freq: 0 }, ['freq'], conv), /f must be > 0 Hz/);
+  // A preset, an experiment or a map's cell edits the paper's fields: they become the drive.
+  const cell = resolve({ ...si, mu: 4 }, ['mu'], conv);
+  assert.equal(cell.m2, 4 * DEFAULTS.m1);
+  assert.equal(cell.mu, 4);
+});
+
+test('paper → SI → paper restores the paper’s fields exactly; an edit in between converts', () => {
+  const paper = { ...DEFAULTS, mu: 3, h1: 0.3, h2: 0.3, omega: 0.7 };
+  const to = switchUnits(paper, 'si', null, conv);
+  assert.equal(to.state.units, 'si');
+  assert.equal(to.state.m2, 3 * paper.m1);
+  assert.equal(to.state.freq, 0.7 / (2 * Math.PI));
+  assert.equal(to.state.mu, 3, 'the paper’s own values are run, not a rounding of them');
+  const back = switchUnits(to.state, 'paper', to.memo, conv);
+  for (const k of ['mu', 'h1', 'h2', 'n1', 'a', 'f2', 'lambda', 'omega', 'omega-min', 'omega-max', 'sameH']) assert.equal(back.state[k], paper[k], k);
+  // Edited in SI: the paper's fields are the drive's (derived when the edit was run).
+  const edited = paperOf({ ...to.state, m2: 0.5 }, conv);
+  const after = switchUnits(edited, 'paper', to.memo, conv);
+  assert.equal(after.state.mu, 0.5 / paper.m1);
+  assert.equal(switchUnits(paper, 'paper', null, conv).state, paper);
+});
+
+test('each system links only its own fields; an SI link round-trips', () => {
+  const paperHash = encodeHash(DEFAULTS);
+  for (const k of ['units', 'm1', 'freq', 'target-speed', 'target-load', 'target-by']) assert.ok(!new URLSearchParams(paperHash.slice(1)).has(k), k);
+  const si = resolve({ ...presetState(DEFAULTS, DRIVE_PRESETS.capsule), 'target-speed': 0.005, targetBy: 'eta' }, ['m1'], conv);
+  const q = new URLSearchParams(encodeHash(si).slice(1));
+  assert.equal(q.get('units'), 'si');
+  assert.equal(q.get('target-by'), 'eta');
+  for (const k of ['mu', 'omega', 'omega-min', 'target-load']) assert.ok(!q.has(k), k);
+  const link = linkState(encodeHash(si), DEFAULTS, () => null);
+  assert.deepEqual(link.bad, []);
+  for (const k of ['units', 'targetBy', 'm1', 'm2', 'k', 'c1', 'c2', 'clambda', 'F0', 'F2', 'freq', 'freq-min', 'freq-max', 'target-speed']) assert.equal(link.next[k], si[k], k);
+  assert.equal(linkState('#units=metric', DEFAULTS, () => null).bad[0].name, 'units');
+});
+
+test('the page’s own SI checks: an ordered range of f, a speed ≥ 0', () => {
+  const s = { ...DEFAULTS };
+  assert.equal(pageCheck('freq-min', 1, s), null);
+  assert.match(pageCheck('freq-min', 0, s), /> 0 Hz/);
+  assert.match(pageCheck('freq-min', 500, s), /below f_max = 200 Hz/);
+  assert.match(pageCheck('freq-max', 4, s), /above f_min = 5 Hz/);
+  assert.match(pageCheck('target-speed', -1, s), /≥ 0 m\/s/);
+  assert.equal(pageCheck('target-speed', 0, s), null);
+});
+
+test('presets: the state of one, and which one the state still is', () => {
+  const s = presetState(DEFAULTS, DRIVE_PRESETS.pipe);
+  assert.equal(presetOf(s, DRIVE_PRESETS), 'pipe');
+  assert.equal(presetOf({ ...s, m2: 0.2 }, DRIVE_PRESETS), null);
+  assert.equal(presetOf({ ...presetState(s, DRIVE_PRESETS.capsule) }, DRIVE_PRESETS), 'capsule');
+  assert.equal(presetOf({ ...s, units: 'paper' }, DRIVE_PRESETS), null);
+  for (const p of Object.values(DRIVE_PRESETS)) {
+    assert.ok(p.note.startsWith(p.title), 'the note names the preset');
+    assert.ok(p.range[0] < p.freq && p.freq < p.range[1]);
+    assert.doesNotThrow(() => conv.drive_params({ ...p.drive, initial: PAPER.initial }));
+  }
+});
+
+test('target bands: where the speed reaches v, ends placed on the straight line between points', () => {
+  const f = [1, 2, 3, 4, 5, 6];
+  assert.deepEqual(targetBands(f, [0, 1, 3, 1, 0, 0], 2), [[2.5, 3.5]]);
+  assert.deepEqual(targetBands(f, [3, 3, 0, 0, 3, 3], 2), [[1, 2 + 1 / 3], [4 + 2 / 3, 6]]);
+  assert.deepEqual(targetBands(f, [3, NaN, 3, 0, 0, 0], 2), [[1, 1], [3, 3 + 1 / 3]], 'a point that is not a number breaks a band');
+  assert.deepEqual(targetBands(f, [0, 0, 0, 0, 0, 0], 2), []);
+});
+
+test('the best frequency: least input power or highest |η| among the points that reach v', () => {
+  const perf = {
+    freq_hz: [10, 20, 30, 40],
+    speed_m_s: [0.01, 0.03, 0.05, 0.02],
+    input_power_w: [1e-3, 4e-3, 9e-3, 2e-3],
+    power_w: [0, 0, 0, 0],
+    eta: [-0.5, -0.3, -0.4, -0.2],
+  };
+  assert.equal(bestFor(perf, 0.02, 'power').best.freq, 40);
+  assert.equal(bestFor(perf, 0.02, 'eta').best.freq, 30, 'under a load η < 0: its magnitude counts');
+  const none = bestFor(perf, 1, 'power');
+  assert.equal(none.best, null);
+  assert.equal(none.fastest.freq, 30);
+});
+
+test('the target in words: the frequency with its speed and input power, or plainly none', () => {
+  const s = { ...DEFAULTS, units: 'si', 'target-speed': 0.02 };
+  const curves = { omegas: Float64Array.from([10, 20, 30, 40], (f) => 2 * Math.PI * f), primary: { mean_v2: [0.01, 0.03, 0.05, 0.02], a_n: [0, 0, 0, 0], a_v: [1, 2, 3, 0.5], eta: [0.1, 0.2, 0.3, 0.1] }, overlay: null, label: { m1: 0.05 } };
+  const si = curvesSi(curves, s, conv);
+  assert.equal(si.target.best.freq, 40);
+  assert.equal(si.bands.length, 1);
+  const text = targetText(si.target, s, fmt, 'refined', watts);
+  assert.match(text, /^Best frequency f = 40\.00 Hz: v̄₂ = 0\.02000 m\/s at an input power of 1\.000 W — the least input power among the frequencies from 5 to 200 Hz that reach 0\.02 m\/s against a load of 0\.05 N\.$/);
+  const far = { ...s, 'target-speed': 5 };
+  assert.equal(targetText(curvesSi(curves, far, conv).target, far, fmt, 'coarse'), 'No frequency from 5 to 200 Hz reaches 5 m/s against a load of 0.05 N: the fastest is 0.05000 m/s, at 30.00 Hz (coarse curves; refining).');
+  assert.match(targetText(null, { ...s, 'target-speed': 0 }, fmt), /^Set a required speed/);
+  assert.equal(curvesSi(curves, { ...s, 'target-speed': 0 }, conv).target, null);
+});
+
+test('powers read with an SI prefix; their data-value stays in W', () => {
+  assert.equal(watts(0.007645), '7.645 mW');
+  assert.equal(watts(-0.002027), '−2.027 mW');
+  assert.equal(watts(2e-5), '20.00 µW');
+  assert.equal(watts(1.5), '1.500 W');
+  assert.equal(watts(0), '0.000 W');
+});
