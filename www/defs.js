@@ -88,10 +88,11 @@ export const GROUPS = [
   ['mass1', 'Mass 1 — the vibrating mass (unit mass)', 'Mass 1 — the vibrating mass m₁ on its spring'],
   ['mass2', 'Mass 2 — the translating mass', 'Mass 2 — the driven body'],
   ['coupling', 'One-way coupling (acts while du₁/dt > du₂/dt)'],
+  // In SI only (GROUP_UNITS): after the drive, before the numerics, so its answer is at hand.
+  ['target', 'Design target (a required speed against a load)'],
   ['initial', 'Initial conditions (eq. 14)', 'Initial conditions (m, m/s)'],
   ['numerics', 'Numerics'],
   ['sweep', 'Characteristic curves (ω range)', 'Characteristic curves (f range, Hz)'],
-  ['target', 'Design target (a required speed against a load)'],
 ];
 
 /** Fieldsets shown in one unit system only. */

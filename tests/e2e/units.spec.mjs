@@ -179,7 +179,22 @@ test('SI at 1280 × 720 and in the presentation mode', async ({ page }) => {
   await sweepDone(page);
   await expect(page.locator('#target-result')).toHaveAttribute('data-met', 'true');
   await page.screenshot({ path: resolve(SHOTS, 'units-1280.png') });
-  if (process.env.UPDATE_DOCS) await page.screenshot({ path: resolve(ROOT, 'docs/units.png') });
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: resolve(SHOTS, 'units-1280-top.png') });
+  if (process.env.UPDATE_DOCS) {
+    // The README's picture: the whole first screen of a desktop window, nothing focused.
+    await page.setViewportSize({ width: 1400, height: 1100 });
+    // The panel scrolled to the design target and its answer, the window to the top.
+    await page.evaluate(() => {
+      document.activeElement?.blur();
+      window.scrollTo(0, 0);
+      const r = document.getElementById('target-result').getBoundingClientRect();
+      document.getElementById('controls').scrollTop += r.bottom - innerHeight + 16;
+    });
+    await page.screenshot({ path: resolve(ROOT, 'docs/units.png') });
+    await page.setViewportSize({ width: 1280, height: 720 });
+  }
   await page.click('#presentation');
   await expect(page.locator('#param-freq')).toBeVisible();
   await expect(page.locator('#out-speed')).toBeVisible();
