@@ -160,6 +160,7 @@ export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave
       for (const { c, slider, label } of rows.values()) {
         const unit = c.unit ?? (units === 'si' ? c.siUnit : undefined);
         label.querySelector('.unit').textContent = unit ? `(${unit})` : '';
+        label.querySelector('.meaning').textContent = (units === 'si' && c.siLabel) || c.label;
         slider.setAttribute('aria-label', `${c.sym}${unit ? ` in ${unit}` : ''}, ${c.label} (slider)`);
       }
       for (const g of groups) {

@@ -16,7 +16,8 @@ export const SCALES = ['lin', 'log', 'log0', 'int', 'logint'];
  * load, which is −F₂ shown a second time).
  * group: the fieldset the control is shown in.
  * units: 'paper' or 'si' for a control shown in that unit system only (none: in both); `unit`
- * is its unit, `siUnit` the unit of a shared control in SI (the initial conditions).
+ * is its unit, `siUnit` the unit of a shared control in SI (the initial conditions), `siLabel`
+ * its meaning there when the paper's words would not fit.
  */
 /**
  * Real drives to start from in SI (issue 12), each the numbers of a plausible device and the
@@ -63,7 +64,7 @@ export const CONTROLS = [
   { name: 'max-periods', kind: 'setting', group: 'numerics', sym: 'N_max', label: 'most periods allowed to reach the steady state', min: 10, max: 100000, scale: 'logint' },
   { name: 'omega-min', units: 'paper', kind: 'ui', group: 'sweep', sym: 'ω_min', label: 'lowest ω of the curves', min: 0.01, max: 10, scale: 'log', def: 0.05 },
   { name: 'omega-max', units: 'paper', kind: 'ui', group: 'sweep', sym: 'ω_max', label: 'highest ω of the curves', min: 0.02, max: 20, scale: 'log', def: 5 },
-  { name: 'omega-points', kind: 'ui', group: 'sweep', sym: 'points', label: 'number of ω points of the refined curves', min: 5, max: 1000, scale: 'logint', def: 120 },
+  { name: 'omega-points', kind: 'ui', group: 'sweep', sym: 'points', label: 'number of ω points of the refined curves', siLabel: 'number of f points of the refined curves', min: 5, max: 1000, scale: 'logint', def: 120 },
   // A real drive in SI (issue 12), shown instead of the paper's parameters when the unit
   // system is 'si'; the engine converts them (units.js). The sliders span real drives: grams
   // to kilograms, hertz to hundreds of hertz; the fields take any value the engine accepts.

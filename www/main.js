@@ -207,7 +207,7 @@ export async function start() {
         el('label', { class: 'check' }, periodsAuto, ` automatic N: ${control('periods').def} periods, fewer at low ω (at most ${AUTO_HISTORY_STEPS.toLocaleString('en')} steps, never short of the steady state)`),
         el('label', { class: 'select' }, 'Switching rule ', rule),
       ],
-      sweep: [el('label', { class: 'check' }, logX, ' logarithmic ω axis and spacing')],
+      sweep: [el('label', { class: 'check' }, logX, ' logarithmic ', el('span', { id: 'log-axis-symbol', text: 'ω' }), ' axis and spacing')],
     },
   });
   edits.view = panel;
@@ -309,6 +309,7 @@ export async function start() {
   /** Shows the controls, read-outs and notes of the state's unit system (style.css hides the rest). */
   function showSystem() {
     document.documentElement.dataset.units = state.units;
+    $('log-axis-symbol').textContent = state.units === 'si' ? 'f' : 'ω';
     panel.system(state.units);
     const preset = units.presetOf(state, DRIVE_PRESETS);
     $('units-note').textContent = preset
