@@ -58,7 +58,8 @@ test('the curves come from the worker pool and end in the "done" state', async (
 // whose curves are Newmark's, keeps the case; and ω = 3 keeps the main thread's own Newmark run
 // short, which at ω = 0.1 would take the cores the two sweeps share.) A page that restarts the
 // sweep on every input shows no curve there until the drag ends (0 in 1.5 s); this one shows a
-// new coarse curve every few hundred ms (3–5 where this was written).
+// new coarse curve every few hundred ms (3–5 where this was written). The drag is made longer
+// where this machine computes the refined curves slowly (below).
 const DRAGS = [
   ['the defaults', ''],
   ['a coarse sweep longer than a frame', '#lambda=1000&omega-min=0.01&method=both&omega=3'],
@@ -69,12 +70,19 @@ for (const [name, hash] of DRAGS) {
     await sweepDone(page);
     // The exact curves beside Newmark's read-outs are drawn by a Simulator of their own.
     await countDraws(page);
-    const drawn = await page.evaluate(async () => {
-      const n = { results: 0, frames: 0 };
+    // The drag lasts 1.5 s, or three times what the refined curves took on this machine if that
+    // is longer: a loaded machine's coarse sweep can outlast 1.5 s, and then no curve can arrive
+    // however patient the page is. A page that cancels at every input shows none at any length.
+    const dragMs = await page.evaluate(() => {
+      const { primary, overlay } = window.vibromotor.curves;
+      return Math.max(1500, Math.min(6000, 3 * ((primary.ms ?? 0) + (overlay?.ms ?? 0))));
+    });
+    const drawn = await page.evaluate(async (dragMs) => {
+      const n = { results: 0, frames: 0, dragMs };
       const el = document.querySelector('#slider-mu');
       let last = window.vibromotor.curves;
       const t0 = performance.now();
-      for (let i = 0; performance.now() - t0 < 1500; i++) {
+      for (let i = 0; performance.now() - t0 < dragMs; i++) {
         el.value = String(300 + 200 * Math.sin(i / 20));
         el.dispatchEvent(new Event('input', { bubbles: true }));
         await new Promise(requestAnimationFrame);
@@ -83,7 +91,7 @@ for (const [name, hash] of DRAGS) {
       }
       el.dispatchEvent(new Event('change', { bubbles: true })); // the pointer is released
       return { ...n, ...window.__draws };
-    });
+    }, dragMs);
     expect(drawn.history, 'the histories answer every input').toBeGreaterThan(0.8 * drawn.frames);
     // At least every DEFER_LIMIT (100 ms) of the drag, with a wide margin for a slow machine;
     // and, where frames are slower than that (a loaded machine), at least every other frame:
