@@ -119,6 +119,14 @@ impl Mode {
                 out[c].conj()
             } else if nu == C64::new(0.0, 0.0) {
                 C64::new(1.0, 0.0)
+            } else if nu.im == 0.0 {
+                // A real exponent needs no sine and cosine, and an imaginary one (the load's
+                // ±iω) no real exponential: the general case's very numbers (sin 0 = 0,
+                // cos 0 = exp 0 = 1), at a fraction of its cost in the root finders' loops.
+                C64::new(crate::math::exp(nu.re * sigma), 0.0)
+            } else if nu.re == 0.0 {
+                let (s, c) = crate::math::sin_cos(nu.im * sigma);
+                C64::new(c, s)
             } else {
                 super::expoly::cexp(nu * sigma)
             };

@@ -24,6 +24,9 @@ pub(crate) struct Piece<'m> {
     z: C64,
     /// Each output's coefficients over the mode's basis.
     out: [[C64; MAX_TERMS]; OUTPUTS],
+    /// The switching function's coefficients times each term's exponent ν: with them its
+    /// slope costs two real products a term, as its value does (see `switching_at`).
+    g_rate: [C64; MAX_TERMS],
 }
 
 impl<'m> Piece<'m> {
@@ -33,6 +36,7 @@ impl<'m> Piece<'m> {
             mode,
             z: ZERO,
             out: [[ZERO; MAX_TERMS]; OUTPUTS],
+            g_rate: [ZERO; MAX_TERMS],
         };
         piece.restart(mode, t0, state, omega);
         piece
@@ -65,6 +69,13 @@ impl<'m> Piece<'m> {
                 e[t] += h;
                 e[mode.conj[t]] += h.conj();
             }
+        }
+        for (rate, (c, &(node, _))) in self
+            .g_rate
+            .iter_mut()
+            .zip(self.out[G].iter().zip(&mode.basis))
+        {
+            *rate = *c * mode.nodes.get(node);
         }
         (self.mode, self.z) = (mode, z);
     }
@@ -104,19 +115,28 @@ impl<'m> Piece<'m> {
     /// and building the whole basis (two arrays of `MAX_TERMS`, zeroed first) for one
     /// function cost more than evaluating it.
     fn switching_at(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> (f64, f64) {
-        let nodes = &self.mode.nodes;
         let (mut g, mut slope) = (0.0, 0.0);
-        for (c, &(node, k)) in self.out[G].iter().zip(&self.mode.basis) {
-            let (p, dp) = match k {
-                0 => (1.0, 0.0),
-                1 => (sigma, 1.0),
-                2 => (sigma * sigma, 2.0 * sigma),
-                _ => (sigma.powi(k as i32), k as f64 * sigma.powi(k as i32 - 1)),
-            };
-            let ce = *c * exps[node];
-            let cs = ce * (nodes.get(node) * p + dp);
-            g += ce.re * p;
-            slope += cs.re;
+        // A term c·σᵏe^{νσ} has the slope c·(ν·σᵏ + k·σᵏ⁻¹)e^{νσ}: with r = c·ν precomputed,
+        // its real parts are Re(c·e) and Re(r·e), two real products each.
+        for ((c, r), &(node, k)) in self.out[G].iter().zip(&self.g_rate).zip(&self.mode.basis) {
+            let e = exps[node];
+            let ce = c.re * e.re - c.im * e.im;
+            let re = r.re * e.re - r.im * e.im;
+            match k {
+                0 => {
+                    g += ce;
+                    slope += re;
+                }
+                1 => {
+                    g += ce * sigma;
+                    slope += re * sigma + ce;
+                }
+                _ => {
+                    let p = sigma.powi(k as i32 - 1);
+                    g += ce * p * sigma;
+                    slope += re * p * sigma + ce * k as f64 * p;
+                }
+            }
         }
         (g, slope)
     }
