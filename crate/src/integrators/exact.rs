@@ -24,7 +24,7 @@ use super::integrals::Integrals;
 use super::integrator::{Integrator, Jump, Point, Record};
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
-use crate::model::settings::{check_omega, Model, Settings};
+use crate::model::settings::{check_omega, Model, Settings, MAX_STEPS_PER_PERIOD};
 use mode::{Kind, Mode};
 use piece::Piece;
 
@@ -107,12 +107,23 @@ impl Exact {
             Model::Penalty => modes::engaged(params, omega)?,
             Model::Clutch => modes::locked(params, omega)?,
         };
+        let free = modes::free(params, omega)?;
+        // The switch search samples every `scan` of a period: at an ω so small that a period
+        // needs more samples than Newmark may take steps (2π/ω overflows at ω ≈ 1e-308), one
+        // period would never end, and the step budget is only checked between periods.
+        let samples = (period / free.scan.min(coupled.scan)).ceil();
+        if samples.is_nan() || samples > MAX_STEPS_PER_PERIOD {
+            return Err(Error::StepBudget {
+                needed: samples,
+                budget: settings.max_steps,
+            });
+        }
         Ok(Self {
             params: *params,
             omega,
             steps,
             dt: period / steps as f64,
-            modes: [modes::free(params, omega)?, coupled],
+            modes: [free, coupled],
         })
     }
 
@@ -441,6 +452,22 @@ mod tests {
             }
         }
         worst
+    }
+
+    /// An ω whose period overflows (a property test found 5.6e-309) is refused, not scanned
+    /// forever.
+    #[test]
+    fn an_omega_too_small_for_one_period_is_refused() {
+        let s = Settings {
+            method: crate::model::settings::Method::Exact,
+            ..Settings::default()
+        };
+        for omega in [5.6e-309, 1e-300] {
+            assert!(matches!(
+                Exact::new(&paper(), omega, &s),
+                Err(Error::StepBudget { .. })
+            ));
+        }
     }
 
     #[test]

@@ -185,7 +185,7 @@ pub const CHATTER_SAFETY: f64 = 0.5;
 pub const MAX_TOLERANCE: f64 = 1e-3;
 
 /// The largest number of steps per period accepted (about 2³¹).
-const MAX_STEPS_PER_PERIOD: f64 = 2.0e9;
+pub(crate) const MAX_STEPS_PER_PERIOD: f64 = 2.0e9;
 
 impl Settings {
     /// Rejects settings that cannot run: non-positive or non-finite dt or tolerance, zero
