@@ -196,6 +196,19 @@ impl Performance {
             eta,
         }
     }
+
+    /// The fields in their one order, that of the CLI's SI columns and of the bindings'
+    /// packed arrays: f, v̄₂, the useful work per period, the useful and the input power, η.
+    pub fn values(&self) -> [f64; 6] {
+        [
+            self.freq_hz,
+            self.speed_m_s,
+            self.useful_work_j,
+            self.power_w,
+            self.input_power_w,
+            self.eta,
+        ]
+    }
 }
 
 #[cfg(test)]

@@ -176,20 +176,7 @@ impl Simulator {
             Kind::Av => c.a_v,
             Kind::Eta => c.eta,
         };
-        let marker = self.characteristics.as_ref().map(|c| {
-            (
-                self.omega,
-                pick(c),
-                self.overlay_characteristics.as_ref().map(pick),
-            )
-        });
-        let overlay = (!overlay.is_empty()).then(|| {
-            (
-                overlay,
-                run_name(&self.settings),
-                run_name(&self.overlay_settings()),
-            )
-        });
+        let (marker, overlay) = self.marker_and_overlay(self.omega, overlay, pick);
         let curve = Curve {
             kind,
             omegas,
@@ -232,20 +219,7 @@ impl Simulator {
                 Kind::Eta => p.eta,
             }
         };
-        let marker = self.characteristics.as_ref().map(|c| {
-            (
-                freq_of(self.omega),
-                pick(c),
-                self.overlay_characteristics.as_ref().map(pick),
-            )
-        });
-        let overlay = (!overlay.is_empty()).then(|| {
-            (
-                overlay,
-                run_name(&self.settings),
-                run_name(&self.overlay_settings()),
-            )
-        });
+        let (marker, overlay) = self.marker_and_overlay(freq_of(self.omega), overlay, pick);
         let curve = Curve {
             kind,
             omegas: freqs,
@@ -339,5 +313,35 @@ impl Simulator {
             set(&out, "best", b.into())?;
         }
         Ok(out.into())
+    }
+}
+
+/// A curve's marker: x, the current value there, and the overlaid model's value.
+type CurveMarker = Option<(f64, f64, Option<f64>)>;
+/// A curve's overlay: its values, and the names of the primary and the overlaid run.
+type CurveOverlay<'a> = Option<(&'a [f64], &'static str, &'static str)>;
+
+impl Simulator {
+    /// A curve's marker at `x` — the current state's value picked from its characteristics,
+    /// and the overlaid model's — and the overlay's values (none when empty) with the names
+    /// of the two runs: what the curves of both unit systems show alike.
+    fn marker_and_overlay<'a>(
+        &self,
+        x: f64,
+        overlay: &'a [f64],
+        pick: impl Fn(&Characteristics) -> f64,
+    ) -> (CurveMarker, CurveOverlay<'a>) {
+        let marker = self
+            .characteristics
+            .as_ref()
+            .map(|c| (x, pick(c), self.overlay_characteristics.as_ref().map(&pick)));
+        let overlay = (!overlay.is_empty()).then(|| {
+            (
+                overlay,
+                run_name(&self.settings),
+                run_name(&self.overlay_settings()),
+            )
+        });
+        (marker, overlay)
     }
 }

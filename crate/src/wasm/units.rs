@@ -77,15 +77,7 @@ pub fn performance_packed(
     let mut out = vec![0.0; 6 * n];
     for i in 0..n {
         let p = Performance::new(omegas[i], mean_v2[i], a_n[i], a_v[i], eta[i], m1);
-        let fields = [
-            p.freq_hz,
-            p.speed_m_s,
-            p.useful_work_j,
-            p.power_w,
-            p.input_power_w,
-            p.eta,
-        ];
-        for (b, v) in fields.into_iter().enumerate() {
+        for (b, v) in p.values().into_iter().enumerate() {
             out[b * n + i] = v;
         }
     }

@@ -90,19 +90,11 @@ pub fn records(records: &[Characteristics], units: Units, m1: f64, format: Forma
         }
         let mut out = SI_FIELDS.join(",");
         for (p, c) in rows {
+            let [f, speed, work, power, input_power, eta] = p.values();
             let _ = write!(
                 out,
-                "\n{:?},{:?},{:?},{:?},{:?},{:?},{},{},{},{:?}",
-                p.freq_hz,
-                p.speed_m_s,
-                p.useful_work_j,
-                p.power_w,
-                p.input_power_w,
-                p.eta,
-                c.periods,
-                c.steps,
-                c.converged,
-                c.energy_residual
+                "\n{f:?},{speed:?},{work:?},{power:?},{input_power:?},{eta:?},{},{},{},{:?}",
+                c.periods, c.steps, c.converged, c.energy_residual
             );
         }
         return out;
