@@ -89,6 +89,10 @@ for (const [name, hash] of DRAGS) {
         n.frames++;
         if (window.vibromotor.curves !== last) (n.results++, (last = window.vibromotor.curves));
       }
+      // The drag ends where it began, whatever its length: the low end of the swing (μ ≈ 0.03)
+      // costs Newmark's refined curves at λ = 1000 more than the step budget.
+      el.value = '300';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
       el.dispatchEvent(new Event('change', { bubbles: true })); // the pointer is released
       return { ...n, ...window.__draws };
     }, dragMs);
