@@ -6,7 +6,7 @@
  * The panel reports edits and shows what it is told; deciding whether a value is acceptable is
  * left to the caller (which asks the engine), so no rule of the model is repeated here.
  */
-import { CONTROLS, GROUPS, GROUP_UNITS } from './defs.js';
+import { CONTROLS, GROUPS, GROUP_UNITS, inSystem, unitOf } from './defs.js';
 import { parseNumber } from './state.js';
 
 /** Slider positions: fine enough for smooth dragging, coarse enough for arrow keys. */
@@ -154,11 +154,11 @@ export function buildControls(root, defaults, { onSet, onType, onCommit, onLeave
       if (units === shown) return;
       shown = units;
       for (const g of groups) {
-        const own = g.rows.filter(({ c }) => !c.units || c.units === units).map((r) => r.row);
+        const own = g.rows.filter(({ c }) => inSystem(c, units)).map((r) => r.row);
         g.fs.replaceChildren(g.legendNode, ...own, ...g.extras);
       }
       for (const { c, slider, label } of rows.values()) {
-        const unit = c.unit ?? (units === 'si' ? c.siUnit : undefined);
+        const unit = unitOf(c, units);
         label.querySelector('.unit').textContent = unit ? `(${unit})` : '';
         label.querySelector('.meaning').textContent = (units === 'si' && c.siLabel) || c.label;
         slider.setAttribute('aria-label', `${c.sym}${unit ? ` in ${unit}` : ''}, ${c.label} (slider)`);

@@ -11,15 +11,6 @@
 export const SCALES = ['lin', 'log', 'log0', 'int', 'logint'];
 
 /**
- * kind: 'param' (a field of Params; `path` inside it), 'omega', 'setting' or 'ui'; for a real
- * drive 'drive' (a field of the engine's Drive), 'freq' (f in Hz) and 'mirror' (the target's
- * load, which is −F₂ shown a second time).
- * group: the fieldset the control is shown in.
- * units: 'paper' or 'si' for a control shown in that unit system only (none: in both); `unit`
- * is its unit, `siUnit` the unit of a shared control in SI (the initial conditions), `siLabel`
- * its meaning there when the paper's words would not fit.
- */
-/**
  * Real drives to start from in SI (issue 12), each the numbers of a plausible device and the
  * reasoning behind them (README, "Designing a real drive"); `note` is the page's one line.
  * Both are tuned as the paper's values are proportioned: mass 1's quality factor
@@ -46,6 +37,15 @@ export const DRIVE_PRESETS = {
 /** The SI controls start at the in-pipe robot (the paper's own values start the paper's system). */
 const SI = DRIVE_PRESETS.pipe;
 
+/**
+ * kind: 'param' (a field of Params; `path` inside it), 'omega', 'setting' or 'ui'; for a real
+ * drive 'drive' (a field of the engine's Drive), 'freq' (f in Hz) and 'mirror' (the target's
+ * load, which is −F₂ shown a second time).
+ * group: the fieldset the control is shown in.
+ * units: 'paper' or 'si' for a control shown in that unit system only (none: in both); `unit`
+ * is its unit, `siUnit` the unit of a shared control in SI (the initial conditions), `siLabel`
+ * its meaning there when the paper's words would not fit.
+ */
 export const CONTROLS = [
   { name: 'omega', units: 'paper', kind: 'omega', group: 'excitation', sym: 'ω', label: 'excitation frequency', min: 0.02, max: 10, scale: 'log' },
   { name: 'a', units: 'paper', kind: 'param', path: ['a'], group: 'excitation', sym: 'a', label: 'amplitude of the excitation force a·sin ωt', min: 0, max: 3, scale: 'lin' },
@@ -82,6 +82,12 @@ export const CONTROLS = [
   { name: 'target-speed', kind: 'ui', units: 'si', group: 'target', sym: 'v*', unit: 'm/s', label: 'required mean speed of the driven body (0: no target)', min: 1e-5, max: 1, scale: 'log0', def: 0 },
   { name: 'target-load', kind: 'mirror', units: 'si', group: 'target', sym: 'load', unit: 'N', label: 'the load it must carry, −F₂ (sets F₂)', min: -5, max: 5, scale: 'lin', def: -SI.drive.F2 },
 ];
+
+/** Whether control `c` is shown in unit system `units` ('paper' or 'si'): its own, or shared. */
+export const inSystem = (c, units) => !c.units || c.units === units;
+
+/** Control `c`'s unit in unit system `units`, if it has one there (the paper's have none). */
+export const unitOf = (c, units) => c.unit ?? (units === 'si' ? c.siUnit : undefined);
 
 /** The fieldsets, in display order, with their legends (and, where it differs, their legend in SI). */
 export const GROUPS = [

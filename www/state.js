@@ -5,7 +5,7 @@
  * The state holds only values the engine has accepted (the last good ones); a rejected edit
  * never reaches it, which is what keeps bad input from taking effect.
  */
-import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS } from './defs.js';
+import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS, inSystem } from './defs.js';
 import { MAP_DEFAULTS, MAP_KEYS, encodeMap, decodeMap, mapValuesOf } from './map-grid.js';
 import { METHODS, mainRun } from './runs.js';
 
@@ -33,9 +33,12 @@ export function paramsOf(s) {
     a: s.a,
     f2: s.f2,
     lambda: s.lambda,
-    initial: { u1: s.u1, u2: s.u2, v1: s.v1, v2: s.v2 },
+    initial: initialOf(s),
   };
 }
+
+/** The initial conditions (eq. 14) of a state, as the engine's Params and Drive hold them. */
+export const initialOf = (s) => ({ u1: s.u1, u2: s.u2, v1: s.v1, v2: s.v2 });
 
 /**
  * The engine's Settings object for a state's `run` (its model and method; the main run's by
@@ -61,7 +64,7 @@ export function settingsOf(s, { mainThread = true, run = mainRun(s) } = {}) {
  * links only its own fields (the other system's are derived from them, or wait unused), and
  * the target's load is F₂ shown again. A paper link is thus exactly what it was before SI.
  */
-export const linked = (c, s) => c.kind !== 'mirror' && (!c.units || c.units === (s.units ?? 'paper'));
+export const linked = (c, s) => c.kind !== 'mirror' && inSystem(c, s.units ?? 'paper');
 
 /** The state as a URL hash, e.g. "#omega=0.1&mu=2&…&model=penalty" (with "&units=si…" in SI). */
 export function encodeHash(s) {
