@@ -13,6 +13,7 @@
  * The design target is page logic on the engine's SI numbers: where the primary curve's speed
  * meets the required speed (`targetBands`) and the frequency that meets it best (`bestFor`).
  */
+import { initialOf, paramsOf } from './state.js';
 
 /** The fields of the engine's Drive that the state holds (the initial conditions are shared). */
 export const DRIVE_FIELDS = ['m1', 'm2', 'k', 'c1', 'c2', 'clambda', 'F0', 'F2'];
@@ -42,7 +43,7 @@ const SI_ONLY = new Set([...SYSTEM_FIELDS.si, 'target-load']);
 export function driveOf(s) {
   const d = {};
   for (const f of DRIVE_FIELDS) d[f] = s[f];
-  d.initial = { u1: s.u1, u2: s.u2, v1: s.v1, v2: s.v2 };
+  d.initial = initialOf(s);
   return d;
 }
 
@@ -68,19 +69,11 @@ export function paperOf(s, conv) {
  * m₁ (the one thing the paper's parameters do not say); the paper fields stay as they are.
  */
 export function siOf(s, conv) {
-  const d = conv.drive_of(paramsLike(s), s.m1);
+  const d = conv.drive_of(paramsOf(s), s.m1);
   const out = { ...s };
   for (const f of DRIVE_FIELDS) out[f] = d[f];
   for (const [f, w] of FREQ_PAIRS) out[f] = conv.freq_of_omega(s[w]);
   return mirrored(out);
-}
-
-/** The paper's parameters of a state, as the engine reads them. */
-function paramsLike(s) {
-  const p = {};
-  for (const f of PARAM_FIELDS) p[f] = s[f];
-  p.initial = { u1: s.u1, u2: s.u2, v1: s.v1, v2: s.v2 };
-  return p;
 }
 
 /**
