@@ -54,8 +54,6 @@ export class Engine {
     this.onTrap = onTrap;
     this.traps = 0;
     this.sim = new wasm.Simulator();
-    /** The unit system each Simulator labels its time histories in (drawHistory). */
-    this.chartUnits = new WeakMap();
     /**
      * The Simulator the curves are drawn with when they are not the main run's (runs.js,
      * `curvesApart`): the exact curves beside Newmark's read-outs. Its marker and legend names
@@ -202,11 +200,8 @@ export class Engine {
   /** Draws the time histories, labelled in unit system `units` (the paper's by default). */
   drawHistory(canvases, from, to, units = 'paper') {
     return this.call((sim) => {
-      // A new Simulator labels them in the paper's terms: it is told only of a change.
-      if ((this.chartUnits.get(sim) ?? 'paper') !== units) {
-        sim.set_chart_units(units);
-        this.chartUnits.set(sim, units);
-      }
+      // Told at every drawing, so a Simulator made anew (after a trap) labels them rightly too.
+      sim.set_chart_units(units);
       return sim.draw_history(...canvases, from, to);
     });
   }

@@ -55,6 +55,10 @@ export function fakeWasm({ stepsPerPeriod = 1000, exactFails = false } = {}) {
       return { dt: 0.01, samples, t_end: tEnd };
     }
     overlay_characteristics() { return undefined; }
+    set_chart_units(units) {
+      if (!['paper', 'si'].includes(units)) throw new Error(`units must be "paper" or "si", got "${units}"`);
+      this.calls.push(['set_chart_units', units]);
+    }
     draw_history() {
       if (this.trap) throw new WebAssembly.RuntimeError('unreachable');
       return [10, 990];
