@@ -12,7 +12,7 @@
  * shows the message.
  */
 import init, * as wasm from './pkg/vibromotor.js';
-import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, DRIVE_PRESETS, control } from './defs.js';
+import { CONTROLS, COARSE_POINTS, AUTO_HISTORY_STEPS, DRIVE_PRESETS, control, unitOf } from './defs.js';
 import { settingsOf, paramsOf, encodeHash, linkState, linkStateByParts, pageCheck } from './state.js';
 import { Engine, isTrap } from './engine.js';
 import { Edits } from './edit.js';
@@ -147,7 +147,7 @@ export async function start() {
   const labelOf = (name) => {
     const c = control(name);
     if (!c) return name;
-    const unit = c.unit ?? (state.units === 'si' ? c.siUnit : undefined);
+    const unit = unitOf(c, state.units);
     return `${c.sym}${unit ? ` (${unit})` : ''} — ${c.label}`;
   };
 
@@ -411,18 +411,20 @@ export async function start() {
     };
     const check = (name, s) => (name === 'map' ? mapPanel.check(s) : pageCheck(name, s[name], s) ?? engineCheck(name, s));
     const link = linkState(text, defaults, check);
-    const whole = link.next.units === 'si' ? ['m1'] : ['mu'];
-    if (attempt(link.next, whole)) {
+    // A link sets a whole state: resolve takes it as an edit of one of its own system's fields
+    // (m₁ in SI, μ in the paper's), as the presets are.
+    const whole = (s) => (s.units === 'si' ? ['m1'] : ['mu']);
+    if (attempt(link.next, whole(link.next))) {
       const runs = (s) => {
         try {
-          run(units.resolve(s, s.units === 'si' ? ['m1'] : ['mu'], wasm));
+          run(units.resolve(s, whole(s), wasm));
           return null;
         } catch (e) {
           return engine.refusalOf(e, s);
         }
       };
       const parts = linkStateByParts(link, defaults, runs);
-      attempt(parts, parts.units === 'si' ? ['m1'] : ['mu']);
+      attempt(parts, whole(parts));
     }
     showLinkNotice($('url-notice'), link.bad, labelOf);
     dirty.warnings = true;
