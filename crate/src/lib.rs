@@ -24,6 +24,7 @@ mod model;
 pub mod wasm;
 
 pub use analysis::characteristics::Characteristics;
+pub use analysis::drive_map::{DriveAxis, DriveMapAxis, DriveMapSpec, DRIVE_AXIS_NAMES};
 pub use analysis::history::{history, History, MAX_SAMPLES};
 pub use analysis::map::{map, map_row, Axis, Map, MapAxis, MapSpec, AXIS_NAMES, MAX_MAP_POINTS};
 pub use analysis::steady::{characteristics, characteristics_from, WarmStart};

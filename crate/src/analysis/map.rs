@@ -144,7 +144,7 @@ pub struct MapAxis {
 impl MapAxis {
     /// Checks the range: finite ends, min < max (or one point), positive for a log axis, and
     /// a size within [`MAX_MAP_POINTS`]. `which` names the axis in messages ("x", "y").
-    fn validate(&self, which: &'static str) -> Result<(), Error> {
+    pub(crate) fn validate(&self, which: &'static str) -> Result<(), Error> {
         let name = |end: &'static str| -> &'static str {
             match (which, end) {
                 ("x", "min") => "x-min",
@@ -222,7 +222,7 @@ impl MapAxis {
     }
 
     /// Reads an axis from a loosely typed object `{ axis, min, max, points, log }`.
-    fn from_input(input: &Input, which: &'static str) -> Result<Self, Error> {
+    pub(crate) fn from_input(input: &Input, which: &'static str) -> Result<Self, Error> {
         let context = if which == "x" {
             "map's x axis"
         } else {

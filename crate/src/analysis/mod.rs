@@ -3,6 +3,7 @@
 //! each written once against the integrator interface.
 
 pub(crate) mod characteristics;
+pub(crate) mod drive_map;
 pub(crate) mod history;
 pub(crate) mod map;
 pub(crate) mod steady;

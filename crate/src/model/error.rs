@@ -122,6 +122,14 @@ pub enum Error {
         /// Its first value.
         min: f64,
     },
+    /// A real drive's map has a linear k axis, which no paper grid of n1 = √(k/m1) is.
+    #[error(
+        "the map's {axis} axis of k must be logarithmic: n1 = √(k/m1) keeps only a logarithmic grid of k evenly spaced"
+    )]
+    LinearStiffnessAxis {
+        /// "x" or "y".
+        axis: &'static str,
+    },
     /// A map's two axes set the same parameter.
     #[error(
         "the map's axes must set two different parameters, got {x} and {y} (h sets both h1 and h2)"

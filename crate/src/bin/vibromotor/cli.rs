@@ -1,11 +1,13 @@
 //! Argument parsing and the commands of `vibromotor`.
 
 use clap::{Parser, Subcommand};
-use vibromotor::{characteristics, history, map_row, Characteristics, Grid, Map, MapSpec};
+use vibromotor::{
+    characteristics, history, map_row, Characteristics, DriveMapSpec, Grid, Map, MapSpec,
+};
 
 use super::figures::{self, Figures};
 use super::output::{self, Format};
-use super::system::{AxisArg, Refusal, System, Units};
+use super::system::{AxisArg, GivenAxis, Refusal, System, Units};
 
 /// Exit code for invalid arguments, as for clap's own usage errors.
 const USAGE: i32 = 2;
@@ -178,16 +180,32 @@ fn run_map(
 ) -> Result<String, Failure> {
     use rayon::prelude::*;
     let (units, m1) = (system.units, system.m1());
-    let spec = MapSpec {
-        x: x.to_engine(units, m1, x_min, x_max, x_points, x_log)?,
-        y: y.to_engine(units, m1, y_min, y_max, y_points, y_log)?,
-    };
     let omega = match (omega, freq) {
         (None, None) => 1.0,
         (w, f) => one_omega(system, w, f)?,
     };
     let (params, settings) = (system.params()?, system.settings());
-    spec.validate(&params, omega)?;
+    let (x, y) = (
+        GivenAxis(x, x_min, x_max, x_points, x_log),
+        GivenAxis(y, y_min, y_max, y_points, y_log),
+    );
+    // The coordinates as given (SI where asked: the same spacing over the given range, so no
+    // round trip through the conversion blurs them); the cells on the engine's paper grid.
+    let (spec, xs, ys) = if units == Units::Si {
+        let given = DriveMapSpec {
+            x: x.drive()?,
+            y: y.drive()?,
+        };
+        let spec = given.to_paper(&params, omega, m1)?;
+        (spec, given.x.values(), given.y.values())
+    } else {
+        let spec = MapSpec {
+            x: x.paper()?,
+            y: y.paper()?,
+        };
+        spec.validate(&params, omega)?;
+        (spec, spec.x.values(), spec.y.values())
+    };
     let rows: Vec<vibromotor::Sweep> = (0..spec.y.points)
         .into_par_iter()
         .map(|j| map_row(&params, omega, &spec, &settings, j))
@@ -200,20 +218,6 @@ fn run_map(
     for row in &rows {
         map.push_row(row);
     }
-    // The coordinates as given (SI where asked: the same spacing over the given range, so
-    // no round trip through the conversion blurs them), and each cell's ω for its powers.
-    let given = |min: f64, max: f64, points: usize, log: bool, axis| {
-        vibromotor::MapAxis {
-            axis,
-            min,
-            max,
-            points,
-            log,
-        }
-        .values()
-    };
-    let xs = given(x_min, x_max, x_points, x_log, spec.x.axis);
-    let ys = given(y_min, y_max, y_points, y_log, spec.y.axis);
     let nx = map.x.len();
     let cell_omega = |k: usize| {
         let (_, w) = spec.x.axis.apply(&params, omega, map.x[k % nx]);
@@ -221,7 +225,7 @@ fn run_map(
     };
     Ok(output::map(
         &map,
-        (x.name(), y.name()),
+        (x.0.name(), y.0.name()),
         (&xs, &ys),
         units,
         m1,

@@ -3,7 +3,10 @@
 //! numerics; the axes of maps in either system. Mixing the two systems' flags is refused.
 
 use clap::{Args, ValueEnum};
-use vibromotor::{omega_of, Axis, Drive, Initial, MapAxis, Method, Model, Params, Settings};
+use vibromotor::{
+    omega_of, Axis, Drive, DriveAxis, DriveMapAxis, Initial, MapAxis, Method, Model, Params,
+    Settings,
+};
 
 /// A refusal of the command line, in one line.
 pub type Refusal = String;
@@ -245,8 +248,7 @@ impl System {
 }
 
 /// A map's axis on the command line: the engine's parameter names, and with `--units si` the
-/// physical quantities (k only logarithmically: n1 = √(k/m1) keeps a logarithmic grid
-/// logarithmic, not a linear one).
+/// physical quantities (the engine's `DriveAxis`; k only logarithmically).
 #[derive(Clone, Copy, ValueEnum, PartialEq, Eq, Debug)]
 pub enum AxisArg {
     Omega,
@@ -304,47 +306,41 @@ impl AxisArg {
         })
     }
 
-    /// The engine's axis over this one's range, in `units` for a drive of vibrating mass m1.
-    pub fn to_engine(
-        self,
-        units: Units,
-        m1: f64,
-        min: f64,
-        max: f64,
-        points: usize,
-        log: bool,
-    ) -> Result<MapAxis, Refusal> {
-        let axis = |axis, scale: f64| MapAxis {
-            axis,
-            min: min * scale,
-            max: max * scale,
-            points,
-            log,
-        };
-        let per_mass = 1.0 / m1;
-        match (units, self.paper()) {
-            (Units::Paper, Some(a)) => Ok(axis(a, 1.0)),
-            (Units::Paper, None) => Err(format!("{} is an SI axis: add --units si", self.name())),
-            (Units::Si, Some(_)) => Err(format!(
-                "{} is a paper-units axis, but --units si is given: use freq, m2, c1, c2, c, k, F0, F2 or clambda",
-                self.name()
-            )),
-            (Units::Si, None) => Ok(match self {
-                AxisArg::Freq => axis(Axis::Omega, 2.0 * std::f64::consts::PI),
-                AxisArg::M2 => axis(Axis::Mu, per_mass),
-                AxisArg::C1 => axis(Axis::H1, per_mass),
-                AxisArg::C2 => axis(Axis::H2, per_mass),
-                AxisArg::C => axis(Axis::H, per_mass),
-                AxisArg::ForceAmplitude => axis(Axis::A, per_mass),
-                AxisArg::Load => axis(Axis::F2, per_mass),
-                AxisArg::Clambda => axis(Axis::Lambda, per_mass),
-                _ => {
-                    if !log {
-                        return Err("an SI map's k axis must be logarithmic (add --x-log or --y-log): n1 = √(k/m1) keeps only a logarithmic grid evenly spaced".into());
-                    }
-                    MapAxis { axis: Axis::N1, min: (min / m1).sqrt(), max: (max / m1).sqrt(), points, log }
-                }
+    /// The paper's parameter of a paper-units axis, the quantity of an SI one.
+    fn kind(self) -> Result<Axis, DriveAxis> {
+        self.paper()
+            .ok_or_else(|| DriveAxis::parse(self.name()).unwrap_or(DriveAxis::Freq))
+    }
+}
+
+/// A map's axis as the command line gives it: the axis and its range, in `--units`.
+pub struct GivenAxis(pub AxisArg, pub f64, pub f64, pub usize, pub bool);
+
+impl GivenAxis {
+    /// The paper's axis of a paper-units axis; an SI one is refused.
+    pub fn paper(&self) -> Result<MapAxis, Refusal> {
+        let GivenAxis(a, min, max, points, log) = *self;
+        match a.kind() {
+            Ok(axis) => Ok(MapAxis {
+                axis,
+                min,
+                max,
+                points,
+                log,
             }),
+            Err(_) => Err(format!("{} is an SI axis: add --units si", a.name())),
+        }
+    }
+
+    /// The real drive's axis of an SI axis; a paper-units one is refused.
+    pub fn drive(&self) -> Result<DriveMapAxis, Refusal> {
+        let GivenAxis(a, min, max, points, log) = *self;
+        match a.kind() {
+            Err(axis) => Ok(DriveMapAxis { axis, min, max, points, log }),
+            Ok(_) => Err(format!(
+                "{} is a paper-units axis, but --units si is given: use freq, m2, c1, c2, c, k, F0, F2 or clambda",
+                a.name()
+            )),
         }
     }
 }
