@@ -274,3 +274,42 @@ fn drives_convert_through_the_engine_with_units_in_the_messages() {
     .unwrap();
     assert!((get(&perf, "input_power_w") - 1e-2).abs() < 1e-15);
 }
+
+#[wasm_bindgen_test]
+fn a_real_drives_map_is_the_engines_paper_grid_with_its_si_coordinates() {
+    use vibromotor::wasm::{drive_map_of, drive_map_spec, drive_map_values};
+    let spec = r#"{"x": {"axis": "freq", "min": 5, "max": 200, "points": 6},
+                   "y": {"axis": "k", "min": 100, "max": 10000, "points": 3, "log": true}}"#;
+    let (m1, omega) = (0.05, 250.0);
+    let paper = drive_map_spec(JsValue::NULL, omega, js(spec), m1).unwrap();
+    let rust = vibromotor::DriveMapSpec::from_input(&serde_json::from_str(spec).unwrap()).unwrap();
+    let want = rust
+        .to_paper(&vibromotor::Params::default(), omega, m1)
+        .unwrap();
+    // The binding's grid is the native one, to the bit, and reads back as a paper grid (read
+    // from the JavaScript object itself: a trip through JSON text may round a last bit).
+    let input: vibromotor::Input = serde_wasm_bindgen::from_value(paper.clone()).unwrap();
+    assert_eq!(vibromotor::MapSpec::from_input(&input).unwrap(), want);
+    let mut coordinates = rust.x.values();
+    coordinates.extend(rust.y.values());
+    assert_eq!(drive_map_values(js(spec)).unwrap(), coordinates);
+    // And back to SI: the same grid (k logarithmic), named as the page names it.
+    let si = drive_map_of(paper, m1).unwrap();
+    let text: String = js_sys::JSON::stringify(&si).unwrap().into();
+    assert!(
+        text.contains(r#""axis":"freq""#) && text.contains(r#""axis":"k""#),
+        "{text}"
+    );
+    // Refused in SI, naming the quantity and its unit.
+    let light = r#"{"x": {"axis": "freq", "min": 5, "max": 200, "points": 6},
+                    "y": {"axis": "m2", "min": 0, "max": 1, "points": 3}}"#;
+    let e = drive_map_spec(JsValue::NULL, omega, js(light), m1).unwrap_err();
+    assert_eq!(message(e), "m2 must be > 0 kg, got 0");
+    let linear = spec.replace(r#", "log": true"#, "");
+    let e = drive_map_spec(JsValue::NULL, omega, js(&linear), m1).unwrap_err();
+    assert!(
+        message(e.clone()).contains("must be logarithmic"),
+        "{}",
+        message(e)
+    );
+}

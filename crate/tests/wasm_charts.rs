@@ -325,6 +325,83 @@ fn a_map_paints_its_cells_in_order_and_marks_the_best() {
 }
 
 #[wasm_bindgen_test]
+fn a_drives_map_washes_out_the_cells_short_of_its_target_speed() {
+    let c = canvas(800, 500);
+    let sim = Simulator::new();
+    let spec = js_sys::JSON::parse(
+        r#"{"x": {"axis": "freq", "min": 5, "max": 200, "points": 5},
+            "y": {"axis": "m2", "min": 0.01, "max": 1, "points": 4, "log": true}}"#,
+    )
+    .unwrap();
+    // Every cell the same value; the speed rises along x, and the target lies mid-way.
+    let values = vec![0.5; 20];
+    let speeds: Vec<f64> = (0..20).map(|k| (k % 5) as f64).collect();
+    let plain = sim
+        .draw_map_si(
+            c.clone(),
+            spec.clone(),
+            0.05,
+            &values,
+            "a_v",
+            false,
+            None,
+            &[],
+            0.0,
+        )
+        .unwrap();
+    let get = |k: &str| {
+        js_sys::Reflect::get(&plain, &k.into())
+            .unwrap()
+            .as_f64()
+            .unwrap() as i32
+    };
+    let (left, right, middle) = (get("left"), get("right"), (get("top") + get("bottom")) / 2);
+    let before = pixels(&c);
+    let (l0, r0) = (
+        at(&before, 800, (left + 5, middle)),
+        at(&before, 800, (right - 5, middle)),
+    );
+    assert_eq!(l0, r0, "one value, one colour");
+    sim.draw_map_si(
+        c.clone(),
+        spec.clone(),
+        0.05,
+        &values,
+        "a_v",
+        false,
+        Some(19),
+        &speeds,
+        2.5,
+    )
+    .unwrap();
+    let after = pixels(&c);
+    let (l1, r1) = (
+        at(&after, 800, (left + 5, middle)),
+        at(&after, 800, (right - 5, middle)),
+    );
+    assert!(
+        lightness(l1) > lightness(l0) + 20.0,
+        "short of the target: washed out, {l0:?} → {l1:?}"
+    );
+    assert_eq!(r1, r0, "meeting it: as it was");
+    // The speeds must be one per cell.
+    let e = sim
+        .draw_map_si(
+            c.clone(),
+            spec,
+            0.05,
+            &values,
+            "a_v",
+            false,
+            None,
+            &speeds[..7],
+            2.5,
+        )
+        .unwrap_err();
+    assert!(message(e).contains("as many speeds"));
+}
+
+#[wasm_bindgen_test]
 fn the_colour_maps_are_perceptually_ordered() {
     use vibromotor::charts::colormap::{diverging, viridis};
     let mut last = -1.0;

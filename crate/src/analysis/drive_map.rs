@@ -21,22 +21,31 @@ use crate::model::units::{freq_of, omega_of, Drive};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum DriveAxis {
     /// The excitation frequency f (Hz).
+    #[serde(rename = "freq")]
     Freq,
     /// The driven body m₂ (kg).
+    #[serde(rename = "m2")]
     M2,
     /// The vibrating mass' damping c₁ (N·s/m).
+    #[serde(rename = "c1")]
     C1,
     /// The driven body's damping c₂ (N·s/m).
+    #[serde(rename = "c2")]
     C2,
     /// Both dampings together, c₁ = c₂ (N·s/m).
+    #[serde(rename = "c")]
     C,
     /// The spring stiffness k (N/m).
+    #[serde(rename = "k")]
     K,
     /// The excitation force's amplitude F₀ (N).
+    #[serde(rename = "F0")]
     F0,
     /// The constant force on the driven body F₂ (N; negative: a load).
+    #[serde(rename = "F2")]
     F2,
     /// The coupling's damping c_λ (N·s/m).
+    #[serde(rename = "clambda")]
     Clambda,
 }
 

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use super::{
     draw_legend, draw_mesh, draw_note, failed, finite_runs, fitting, padded_range, shortened,
     simplify, value, Area, Axis, Chart, ChartError, Corner, PixelMap, Theme, MARKER, OVERLAY,
-    PRIMARY, TOLERANCE,
+    PRIMARY, TARGET, TOLERANCE,
 };
 
 /// The size of the marker's note (CSS pixels); the curves keep headroom for its lines.
@@ -315,9 +315,6 @@ fn draw_on<DB: DrawingBackend>(
     }
     Ok(())
 }
-
-/// The colour of a design target's band (where the drive meets it) and its best frequency.
-const TARGET: RGBColor = RGBColor(40, 150, 80);
 
 /// Shades the target's bands (clipped to the x range) under the curves and draws the best
 /// frequency as a dashed vertical line, so the curves stay readable on top.

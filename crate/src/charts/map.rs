@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use plotters_backend::{BackendCoord, DrawingErrorKind};
 
 use super::colormap::Scale;
-use super::{draw_note, failed, fitting, tick_in, Area, Axis, ChartError, Theme, INK};
+use super::{draw_note, failed, fitting, tick_in, Area, Axis, ChartError, Theme, INK, TARGET};
 
 /// Everything a map shows.
 #[derive(Debug, Clone)]
@@ -38,7 +38,14 @@ pub struct MapChart<'a> {
     pub current: Option<(f64, f64)>,
     /// The best cell, marked with a diamond, and the words that say where it is.
     pub best: Option<(usize, String)>,
+    /// A design target: each cell's speed (row-major, as `values`) and the speed required.
+    /// Cells below it are washed out towards white and the line where the speed equals it is
+    /// drawn, so that what meets the target stands out whatever the colour shows.
+    pub target: Option<(&'a [f64], f64)>,
 }
+
+/// How far a cell that misses the design target is washed out towards white (0 … 1).
+const MISSED: f64 = 0.7;
 
 /// Where the cells were drawn, in device pixels: hover and clicks map back through it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -110,6 +117,13 @@ pub fn draw<DB: DrawingBackend>(
             chart.values.len()
         )));
     }
+    if let Some((speed, _)) = chart.target.filter(|(s, _)| s.len() != nx * ny) {
+        return Err(ChartError(format!(
+            "a design target on a map of {} cells needs as many speeds, got {}",
+            nx * ny,
+            speed.len()
+        )));
+    }
     let (width, height) = root.dim_in_pixel();
     let (width, height) = (width as i32, height as i32);
     root.fill(&WHITE).map_err(failed)?;
@@ -130,7 +144,23 @@ pub fn draw<DB: DrawingBackend>(
     // once, then every row copied from them: a map is redrawn as its rows come in, and a
     // colour per pixel (half a million on a wide screen) cost the page's main thread several
     // times more.
-    let colours: Vec<[u8; 3]> = chart.values.iter().map(|&v| scale.colour(v)).collect();
+    let missed = |k: usize| {
+        chart
+            .target
+            .is_some_and(|(speed, v)| speed.get(k).is_some_and(|s| *s < v))
+    };
+    let colours: Vec<[u8; 3]> = chart
+        .values
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| {
+            let c = scale.colour(v);
+            if !missed(k) {
+                return c;
+            }
+            c.map(|u| (f64::from(u) + MISSED * (255.0 - f64::from(u))).round() as u8)
+        })
+        .collect();
     let columns: Vec<usize> = (0..w)
         .map(|qx| {
             ((qx as f64 + 0.5) / w as f64 * nx as f64)
@@ -279,6 +309,16 @@ pub fn draw<DB: DrawingBackend>(
         let line = ShapeStyle::from(&RGBColor(40, 40, 40)).stroke_width(theme.px(1.0));
         for level in levels.iter().filter(|l| **l > scale.lo && **l < scale.hi) {
             for ((a, b), (c, d)) in contour(chart.values, nx, ny, *level) {
+                root.draw(&PathElement::new([at_cell(a, b), at_cell(c, d)], line))
+                    .map_err(failed)?;
+            }
+        }
+    }
+    if let Some((speed, v)) = chart.target.filter(|_| nx > 1 && ny > 1) {
+        // The target's line, in the curves' target colour on a white halo, over any colour.
+        for (width, colour) in [(5.0, WHITE), (2.5, TARGET)] {
+            let line = ShapeStyle::from(&colour).stroke_width(theme.px(width));
+            for ((a, b), (c, d)) in contour(speed, nx, ny, v) {
                 root.draw(&PathElement::new([at_cell(a, b), at_cell(c, d)], line))
                     .map_err(failed)?;
             }

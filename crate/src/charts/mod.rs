@@ -30,7 +30,7 @@ pub use axis::Axis;
 #[cfg(target_arch = "wasm32")]
 pub use backend::{backend, Canvas};
 pub use simplify::{finite_runs, simplify, PixelMap, TOLERANCE};
-pub use theme::{Theme, ENGAGED, INK, MARKER, OVERLAY, PRIMARY};
+pub use theme::{Theme, ENGAGED, INK, MARKER, OVERLAY, PRIMARY, TARGET};
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;

@@ -42,3 +42,7 @@ impl Theme {
             .color(&INK)
     }
 }
+
+/// The colour of a design target: its band on the curves (where the drive meets it), its best
+/// frequency, and its line on a map.
+pub const TARGET: RGBColor = RGBColor(40, 150, 80);

@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use super::convert::{js_message, run_name};
-use super::map::read_spec;
+use super::map::{read_drive_spec, read_spec};
 use super::Simulator;
 use crate::charts::curve::{self, Curve, Kind, Target, Units};
 use crate::charts::history::{self as time_chart, Series, TimeChart, QUANTITIES, QUANTITIES_SI};
@@ -252,68 +252,138 @@ impl Simulator {
     ) -> Result<JsValue, JsValue> {
         let spec = read_spec(spec)?;
         let kind = Kind::parse(quantity).map_err(js_chart)?;
-        let (x, y) = (spec.x.values(), spec.y.values());
-        let chosen = best.filter(|&k| values.get(k).is_some_and(|v| v.is_finite()));
-        let best = chosen
-            .map(|k| (k, values[k]))
-            .or_else(|| {
-                values
-                    .iter()
-                    .copied()
-                    .enumerate()
-                    .filter(|(_, v)| v.is_finite())
-                    .max_by(|a, b| a.1.total_cmp(&b.1))
-            })
-            .map(|(k, v)| (k, x[k % x.len().max(1)], y[k / x.len().max(1)], v));
-        let which = if chosen.is_some() { "best" } else { "largest" };
         // The parameters by their symbols, as the axis captions name them ("ω — …").
-        let symbol = |a: crate::Axis| a.caption().split(" — ").next().unwrap_or(a.name());
-        let (sx, sy) = (symbol(spec.x.axis), symbol(spec.y.axis));
-        let words = best.map(|(k, bx, by, v)| {
-            let text = format!(
-                "{which} {} = {} at {sx} = {}, {sy} = {}",
-                kind.symbol(),
-                value(v),
-                value(bx),
-                value(by)
-            );
-            (k, text)
-        });
-        let title = format!("{} over {sx} and {sy}", kind.symbol());
-        let chart = MapChart {
-            title: &title,
-            x: &x,
-            x_log: spec.x.log,
-            y: &y,
-            y_log: spec.y.log,
-            x_desc: spec.x.axis.caption(),
-            y_desc: spec.y.axis.caption(),
-            values,
-            symbol: kind.symbol(),
-            contours,
-            current: Some((
-                spec.x.axis.get(&self.params, self.omega),
-                spec.y.axis.get(&self.params, self.omega),
-            )),
-            best: words,
+        let grid = |a: &crate::MapAxis| MapGrid {
+            values: a.values(),
+            log: a.log,
+            caption: a.axis.caption(),
+            current: a.axis.get(&self.params, self.omega),
         };
-        let placed = on_canvas(canvas, |root, theme| map::draw(root, theme, &chart))?;
-        let out = js_sys::Object::new();
-        let set = |o: &js_sys::Object, k: &str, v: JsValue| js_sys::Reflect::set(o, &k.into(), &v);
-        set(&out, "left", placed.left.into())?;
-        set(&out, "top", placed.top.into())?;
-        set(&out, "right", placed.right.into())?;
-        set(&out, "bottom", placed.bottom.into())?;
-        if let Some((k, bx, by, v)) = best {
-            let b = js_sys::Object::new();
-            set(&b, "index", (k as f64).into())?;
-            set(&b, "x", bx.into())?;
-            set(&b, "y", by.into())?;
-            set(&b, "value", v.into())?;
-            set(&out, "best", b.into())?;
-        }
-        Ok(out.into())
+        let axes = (grid(&spec.x), grid(&spec.y));
+        draw_map_chart(canvas, axes, values, kind.symbol(), contours, best, None)
     }
+
+    /// Draws a map of a real drive of vibrating mass `m1` (kg) over the SI grid `spec` (axes
+    /// "freq", "m2", "c1", "c2", "c", "k", "F0", "F2", "clambda"), its `values` in SI as
+    /// `performance_packed` gives them per cell — `quantity` "mean_v2" the speed (m/s), "a_n"
+    /// the useful and "a_v" the input power (W), "eta" — with the marks of
+    /// [`draw_map`](Self::draw_map), the state in effect at its SI values. A design target
+    /// washes out the cells whose `speeds` (m/s, one per cell; empty for no target) fall short
+    /// of `target_speed` and draws the line where they equal it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_map_si(
+        &self,
+        canvas: HtmlCanvasElement,
+        spec: JsValue,
+        m1: f64,
+        values: &[f64],
+        quantity: &str,
+        contours: bool,
+        best: Option<usize>,
+        speeds: &[f64],
+        target_speed: f64,
+    ) -> Result<JsValue, JsValue> {
+        let spec = read_drive_spec(spec)?;
+        let kind = Kind::parse(quantity).map_err(js_chart)?;
+        let grid = |a: &crate::DriveMapAxis| MapGrid {
+            values: a.values(),
+            log: a.log,
+            caption: a.axis.caption(),
+            current: a.axis.value(&self.params, self.omega, m1),
+        };
+        let axes = (grid(&spec.x), grid(&spec.y));
+        let target = (!speeds.is_empty()).then_some((speeds, target_speed));
+        let symbol = kind.symbol_in(Units::Si);
+        draw_map_chart(canvas, axes, values, symbol, contours, best, target)
+    }
+}
+
+/// One axis of a map as the chart shows it: its values, scale, caption and where the state in
+/// effect lies on it.
+struct MapGrid {
+    values: Vec<f64>,
+    log: bool,
+    caption: &'static str,
+    current: f64,
+}
+
+/// Draws a map (see [`Simulator::draw_map`]) of `values` over the axes `(x, y)`, `symbol`
+/// the quantity's, and returns where its cells are and which is marked best.
+fn draw_map_chart(
+    canvas: HtmlCanvasElement,
+    (x, y): (MapGrid, MapGrid),
+    values: &[f64],
+    symbol: &str,
+    contours: bool,
+    best: Option<usize>,
+    target: Option<(&[f64], f64)>,
+) -> Result<JsValue, JsValue> {
+    let nx = x.values.len().max(1);
+    let chosen = best.filter(|&k| values.get(k).is_some_and(|v| v.is_finite()));
+    let best = chosen
+        .map(|k| (k, values[k]))
+        .or_else(|| {
+            values
+                .iter()
+                .copied()
+                .enumerate()
+                .filter(|(_, v)| v.is_finite())
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+        })
+        .map(|(k, v)| (k, x.values[k % nx], y.values[k / nx], v));
+    let which = if chosen.is_some() { "best" } else { "largest" };
+    // The parameters by their symbols, as the axis captions name them ("ω — …").
+    let sym = |g: &MapGrid| {
+        g.caption
+            .split(" — ")
+            .next()
+            .unwrap_or(g.caption)
+            .to_string()
+    };
+    let (sx, sy) = (sym(&x), sym(&y));
+    // The value's symbol without its unit, in the words; the colour bar keeps the unit.
+    let short = symbol.split(" (").next().unwrap_or(symbol);
+    let words = best.map(|(k, bx, by, v)| {
+        let text = format!(
+            "{which} {short} = {} at {sx} = {}, {sy} = {}",
+            value(v),
+            value(bx),
+            value(by)
+        );
+        (k, text)
+    });
+    let title = format!("{short} over {sx} and {sy}");
+    let chart = MapChart {
+        title: &title,
+        x: &x.values,
+        x_log: x.log,
+        y: &y.values,
+        y_log: y.log,
+        x_desc: x.caption,
+        y_desc: y.caption,
+        values,
+        symbol,
+        contours,
+        current: Some((x.current, y.current)),
+        best: words,
+        target,
+    };
+    let placed = on_canvas(canvas, |root, theme| map::draw(root, theme, &chart))?;
+    let out = js_sys::Object::new();
+    let set = |o: &js_sys::Object, k: &str, v: JsValue| js_sys::Reflect::set(o, &k.into(), &v);
+    set(&out, "left", placed.left.into())?;
+    set(&out, "top", placed.top.into())?;
+    set(&out, "right", placed.right.into())?;
+    set(&out, "bottom", placed.bottom.into())?;
+    if let Some((k, bx, by, v)) = best {
+        let b = js_sys::Object::new();
+        set(&b, "index", (k as f64).into())?;
+        set(&b, "x", bx.into())?;
+        set(&b, "y", by.into())?;
+        set(&b, "value", v.into())?;
+        set(&out, "best", b.into())?;
+    }
+    Ok(out.into())
 }
 
 /// A curve's marker: x, the current value there, and the overlaid model's value.

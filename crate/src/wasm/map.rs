@@ -4,8 +4,9 @@
 
 use wasm_bindgen::prelude::*;
 
+use super::convert::to_js;
 use super::convert::{js_error, js_message, read_params, read_settings};
-use crate::{map_row, Input, MapSpec};
+use crate::{map_row, DriveMapSpec, Input, MapSpec};
 
 /// The fields of each map cell, in the order of [`map_packed`]'s blocks.
 pub const MAP_BLOCKS: usize = 7;
@@ -15,6 +16,13 @@ pub(super) fn read_spec(spec: JsValue) -> Result<MapSpec, JsValue> {
     let input: Input = serde_wasm_bindgen::from_value(spec)
         .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))?;
     MapSpec::from_input(&input).map_err(js_error)
+}
+
+/// A real drive's map grid (SI axes) from a JavaScript object, read strictly.
+pub(super) fn read_drive_spec(spec: JsValue) -> Result<DriveMapSpec, JsValue> {
+    let input: Input = serde_wasm_bindgen::from_value(spec)
+        .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))?;
+    DriveMapSpec::from_input(&input).map_err(js_error)
 }
 
 /// Rows `row_from..row_to` of the map `spec` (`{ x: { axis, min, max, points, log }, y: {…} }`,
@@ -74,4 +82,39 @@ pub fn map_axes(params: JsValue, omega: f64, spec: JsValue) -> Result<Vec<f64>, 
     let mut out = spec.x.values();
     out.extend(spec.y.values());
     Ok(out)
+}
+
+/// The paper's grid (`{ x: { axis, min, max, points, log }, y }`, as [`map_packed`] takes it)
+/// of a real drive's map `spec` in SI — axes "freq" (Hz), "m2" (kg), "c1", "c2", "c",
+/// "clambda" (N·s/m), "k" (N/m, logarithmic only), "F0", "F2" (N) — for the drive of
+/// vibrating mass `m1` (kg) whose paper parameters are `params` at ω. Refused, with a message
+/// in SI ("m2 must be > 0 kg, got 0"), whatever the paper's grid would refuse.
+#[wasm_bindgen]
+pub fn drive_map_spec(
+    params: JsValue,
+    omega: f64,
+    spec: JsValue,
+    m1: f64,
+) -> Result<JsValue, JsValue> {
+    let params = read_params(params, true)?;
+    let spec = read_drive_spec(spec)?;
+    to_js(&spec.to_paper(&params, omega, m1).map_err(js_error)?)
+}
+
+/// The SI values along the axes of a real drive's map `spec` — x's `points`, then y's — the
+/// coordinates its cells are shown and set at.
+#[wasm_bindgen]
+pub fn drive_map_values(spec: JsValue) -> Result<Vec<f64>, JsValue> {
+    let spec = read_drive_spec(spec)?;
+    let mut out = spec.x.values();
+    out.extend(spec.y.values());
+    Ok(out)
+}
+
+/// The SI grid over the ranges of the paper's grid `spec` for a drive of vibrating mass `m1`
+/// (kg): what a switch of unit systems makes of a map's settings (n1's axis becomes k's,
+/// logarithmic).
+#[wasm_bindgen]
+pub fn drive_map_of(spec: JsValue, m1: f64) -> Result<JsValue, JsValue> {
+    to_js(&DriveMapSpec::of_paper(&read_spec(spec)?, m1))
 }

@@ -44,7 +44,7 @@ mod map;
 mod sweep;
 mod units;
 
-pub use map::{map_axes, map_packed};
+pub use map::{drive_map_of, drive_map_spec, drive_map_values, map_axes, map_packed};
 pub use sweep::sweep_packed;
 pub use units::{drive_of, drive_params, performance};
 
