@@ -24,6 +24,8 @@ export const DRIVE_PRESETS = {
     drive: { m1: 0.05, m2: 0.15, k: 3160, c1: 1.26, c2: 2, clambda: 1260, F0: 0.3, F2: -0.05 },
     freq: 40,
     range: [5, 200],
+    // The map's m₂ axis: the paper's μ range 0.2 … 10 of this m₁.
+    bodyRange: [0.01, 0.5],
   },
   capsule: {
     title: 'Capsule robot',
@@ -31,6 +33,7 @@ export const DRIVE_PRESETS = {
     drive: { m1: 0.0015, m2: 0.0035, k: 23.7, c1: 0.019, c2: 0.1, clambda: 19, F0: 0.003, F2: -0.0005 },
     freq: 15,
     range: [2, 100],
+    bodyRange: [0.0003, 0.015],
   },
 };
 

@@ -215,6 +215,11 @@ export class Engine {
     return this.call((sim) => sim.draw_map(canvas, spec, values, quantity, contours, best));
   }
 
+  /** A real drive's map in SI (map-si.js): `speeds` (empty: no target) against `target` m/s. */
+  drawMapSi(canvas, spec, m1, values, quantity, contours, best, speeds, target) {
+    return this.call((sim) => sim.draw_map_si(canvas, spec, m1, values, quantity, contours, best, speeds, target));
+  }
+
   historySeries() {
     return this.call((sim) => sim.history_series());
   }

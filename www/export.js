@@ -4,6 +4,7 @@
  */
 import { FIELDS } from './sweep-pool.js';
 import { MAP_FIELDS } from './map-grid.js';
+import { PERFORMANCE_FIELDS, performanceOf } from './units.js';
 
 /** Offers `blob` as a download named `name`. */
 export function download(name, blob) {
@@ -57,6 +58,27 @@ export function sweepCsv(curves, runs, { header = [] } = {}) {
   for (const [run, r] of results) {
     for (let i = 0; i < r.omega.length; i++) {
       lines.push([run.model, run.method, ...FIELDS.map((f) => String(r[f][i]))].join(','));
+    }
+  }
+  return lines.join('\n') + '\n';
+}
+
+/**
+ * The curves of a real drive of vibrating mass `m1` (kg) as CSV text in SI, one row per
+ * frequency and run: the native CLI's SI columns (`freq_hz`, `speed_m_s`, `useful_work_j`,
+ * `power_w`, `input_power_w`, `eta`) from the engine's `performance_packed` (`conv`), then the
+ * steady state's bookkeeping.
+ */
+export function sweepSiCsv(curves, runs, m1, conv, { header = [] } = {}) {
+  const lines = header.map((h) => `# ${h}`);
+  const kept = ['energy_residual', 'periods', 'converged'];
+  lines.push(['model', 'method', ...PERFORMANCE_FIELDS, ...kept].join(','));
+  const results = [[runs[0], curves.primary]];
+  if (curves.overlay) results.push([runs[1], curves.overlay]);
+  for (const [run, r] of results) {
+    const perf = performanceOf(curves.omegas, r, m1, conv);
+    for (let i = 0; i < r.omega.length; i++) {
+      lines.push([run.model, run.method, ...PERFORMANCE_FIELDS.map((f) => String(perf[f][i])), ...kept.map((f) => String(r[f][i]))].join(','));
     }
   }
   return lines.join('\n') + '\n';

@@ -469,7 +469,7 @@ export async function start() {
 
   const animation = wireAnimation(schematic);
 
-  wireExports({ sim: engine, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
+  wireExports({ sim: engine, conv: wasm, getState: () => state, getCurves: () => curves, getSummary: () => result?.summary });
 
   let curvesKey = null; // what the curves were last drawn from
   // The URL hash follows the state; during a drag it is rewritten at most every HASH_INTERVAL

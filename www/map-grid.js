@@ -26,8 +26,32 @@ export const MAP_AXES = [
   { name: 'lambda', sym: 'λ', label: 'penalty coefficient of the coupling', min: 1, max: 10000, log: true, fields: ['lambda'] },
 ];
 
-/** An axis' description by its engine name. */
-export const mapAxis = (name) => MAP_AXES.find((a) => a.name === name);
+/**
+ * The quantities a real drive's map can vary (issue 12), as the engine names them
+ * (`drive_map_spec`: each is the paper's axis of the same parameter per unit of m₁), with a
+ * starting range each that suits the in-pipe robot and the state's SI fields a cell sets. k is
+ * logarithmic only: n₁ = √(k/m₁) keeps no linear grid of k evenly spaced.
+ */
+export const MAP_AXES_SI = [
+  { name: 'freq', sym: 'f', unit: 'Hz', label: 'excitation frequency', min: 5, max: 200, log: false, fields: ['freq'] },
+  { name: 'm2', sym: 'm₂', unit: 'kg', label: 'driven body', min: 0.01, max: 1, log: true, fields: ['m2'] },
+  { name: 'c1', sym: 'c₁', unit: 'N·s/m', label: 'damping of the vibrating mass', min: 0.01, max: 10, log: true, fields: ['c1'] },
+  { name: 'c2', sym: 'c₂', unit: 'N·s/m', label: 'damping of the driven body', min: 0.01, max: 10, log: true, fields: ['c2'] },
+  { name: 'c', sym: 'c', unit: 'N·s/m', label: 'both dampings, c₁ = c₂', min: 0.01, max: 10, log: true, fields: ['c1', 'c2'] },
+  { name: 'k', sym: 'k', unit: 'N/m', label: 'spring stiffness (logarithmic)', min: 100, max: 100000, log: true, fields: ['k'] },
+  { name: 'F0', sym: 'F₀', unit: 'N', label: 'excitation force amplitude', min: 0.05, max: 1, log: false, fields: ['F0'] },
+  { name: 'F2', sym: 'F₂', unit: 'N', label: 'constant force on the driven body', min: -0.2, max: 0.2, log: false, fields: ['F2'] },
+  { name: 'clambda', sym: 'c_λ', unit: 'N·s/m', label: 'damping of the one-way coupling', min: 1, max: 100000, log: true, fields: ['clambda'] },
+];
+
+/** The axes a map offers in unit system `units` ('paper' or 'si'). */
+export const mapAxes = (units) => (units === 'si' ? MAP_AXES_SI : MAP_AXES);
+
+/** An axis' description by its engine name, of either system (their names differ). */
+export const mapAxis = (name) => MAP_AXES.find((a) => a.name === name) ?? MAP_AXES_SI.find((a) => a.name === name);
+
+/** Whether a state's map axes are of its own unit system. */
+export const mapInSystem = (s) => [s['map-x'], s['map-y']].every((n) => mapAxes(s.units).some((a) => a.name === n));
 
 /** The quantities a map can show (the engine's names for `draw_map`), in words. */
 export const MAP_QUANTITIES = [
@@ -36,6 +60,17 @@ export const MAP_QUANTITIES = [
   ['a_n', 'A_n (useful work per period)'],
   ['a_v', 'A_v (work of the drive)'],
 ];
+
+/** The quantities in SI, by the same names: the speed, the useful and input power, η. */
+export const MAP_QUANTITIES_SI = [
+  ['eta', 'η = P/P_in (efficiency)'],
+  ['mean_v2', 'v̄₂ (mean speed, m/s)'],
+  ['a_n', 'P (useful power, W)'],
+  ['a_v', 'P_in (input power, W)'],
+];
+
+/** The quantities a map shows in unit system `units`. */
+export const mapQuantities = (units) => (units === 'si' ? MAP_QUANTITIES_SI : MAP_QUANTITIES);
 
 /** The fields of a map cell, in the order of map_packed's blocks. */
 export const MAP_FIELDS = ['mean_v2', 'a_n', 'a_v', 'eta', 'energy_residual', 'periods', 'converged'];
@@ -62,6 +97,22 @@ export const MAP_DEFAULTS = {
   'map-contours': true,
 };
 
+/**
+ * The map's settings that a state in SI starts from when it has no map of its own (a link in
+ * SI without one): f over the in-pipe robot's 5–200 Hz by m₂ over 0.01–1 kg.
+ */
+export const MAP_DEFAULTS_SI = {
+  ...MAP_DEFAULTS,
+  'map-x': 'freq',
+  'map-x-min': 5,
+  'map-x-max': 200,
+  'map-x-log': false,
+  'map-y': 'm2',
+  'map-y-min': 0.01,
+  'map-y-max': 1,
+  'map-y-log': true,
+};
+
 /** The state's map keys, also the URL's. */
 export const MAP_KEYS = Object.keys(MAP_DEFAULTS);
 
@@ -85,6 +136,16 @@ export function specOf(s, points = Infinity) {
     log: s[`map-${k}-log`],
   });
   return { x: axis('x'), y: axis('y') };
+}
+
+/** The state's map settings of a grid (the inverse of `specOf`, points uncapped). */
+export function mapSettingsOf(spec) {
+  const out = {};
+  for (const k of ['x', 'y']) {
+    const a = spec[k];
+    Object.assign(out, { [`map-${k}`]: a.axis, [`map-${k}-min`]: a.min, [`map-${k}-max`]: a.max, [`map-${k}-points`]: a.points, [`map-${k}-log`]: a.log });
+  }
+  return out;
 }
 
 /**
@@ -218,7 +279,8 @@ export function encodeMap(s, q) {
  * `number` parses a number as a person types it (state.js's parseNumber).
  */
 export function decodeMap(q, has, values, bad, number) {
-  const names = MAP_AXES.map((a) => a.name);
+  // Either system's names: which belong to the link's system is the engine's check.
+  const names = [...MAP_AXES, ...MAP_AXES_SI].map((a) => a.name);
   const quantities = MAP_QUANTITIES.map(([k]) => k);
   for (const k of MAP_KEYS) {
     if (!has(k)) continue;

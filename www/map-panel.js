@@ -13,10 +13,12 @@
  * shows at the axis' fields, nothing is applied and the map shown stays.
  */
 import { el } from './controls.js';
-import { MAP_AXES, MAP_QUANTITIES, mapAxis, specOf, mapKey, cellState, cellFields, cellAt, cellCentre, composite, computed, bestCell, mapPageCheck, MAP_FIELDS } from './map-grid.js';
+import { mapAxes, mapQuantities, mapAxis, specOf, mapKey, cellState, cellFields, cellAt, cellCentre, composite, computed, bestCell, mapPageCheck, MAP_FIELDS } from './map-grid.js';
+import { siCells, mapSiCsv, siWhere, SI_MAP_FIELD } from './map-si.js';
+import { paperOf, bestFor } from './units.js';
 import { MapRunner } from './map-runner.js';
 import { paramsOf, settingsOf, encodeHash, parseNumber } from './state.js';
-import { fmt, SweepStatus } from './readouts.js';
+import { fmt, watts, SweepStatus } from './readouts.js';
 import { mainRun, runName } from './runs.js';
 import { download, mapCsv } from './export.js';
 
@@ -70,7 +72,7 @@ export class MapPanel {
     this.runner = new MapRunner({
       pool,
       ready,
-      axesOf: (request, spec) => this.axes(request.params, request.omega, spec),
+      axesOf: (request, spec) => this.gridOf(request, spec),
       onResult: (map) => this.show(map),
       onPartial: (map) => this.show(map),
       onState: (s, text, fraction) => {
@@ -119,10 +121,35 @@ export class MapPanel {
     return { x: all.subarray(0, spec.x.points), y: all.subarray(spec.x.points) };
   }
 
+  /**
+   * The grid's values of a request's `spec` (the paper's, maybe capped to a coarse size):
+   * { x, y } and, in SI, `si`: the SI grid it stands for { spec, x, y, m1 } (the engine's).
+   */
+  gridOf(request, spec) {
+    const grid = this.axes(request.params, request.omega, spec);
+    if (!request.si) return grid;
+    const cap = (a, n) => ({ ...a, points: n });
+    const si = { x: cap(request.si.spec.x, spec.x.points), y: cap(request.si.spec.y, spec.y.points) };
+    const all = this.wasm.drive_map_values(si);
+    return { ...grid, si: { spec: si, x: all.subarray(0, si.x.points), y: all.subarray(si.x.points), m1: request.si.m1 } };
+  }
+
+  /**
+   * The paper's grid of state `s`'s map: its own, or in SI the engine's conversion of its SI
+   * grid for its drive (`drive_map_spec`, which refuses in SI units). Throws the engine's Error.
+   */
+  paperSpec(s) {
+    if (s.units !== 'si') return specOf(s);
+    // A link's state may not have its paper fields derived from its drive yet.
+    const p = paperOf(s, this.wasm);
+    return this.wasm.drive_map_spec(paramsOf(p), p.omega, specOf(s), s.m1);
+  }
+
   /** Null if the engine accepts the map of state `s`, else its reason. */
   check(s) {
     try {
-      this.axes(paramsOf(s), s.omega, specOf(s));
+      const p = s.units === 'si' ? paperOf(s, this.wasm) : s;
+      this.axes(paramsOf(p), p.omega, this.paperSpec(s));
       return null;
     } catch (e) {
       return this.engine.messageOf(e);
@@ -132,7 +159,7 @@ export class MapPanel {
   /** The controls: an axis row each for x and y, then what is shown. */
   build() {
     const axisRow = (k) => {
-      const select = el('select', { id: `map-${k}` }, ...MAP_AXES.map((a) => el('option', { value: a.name, text: `${a.sym} — ${a.label}` })));
+      const select = el('select', { id: `map-${k}` });
       const num = (f, mode) => el('input', { type: 'text', inputmode: mode, id: `map-${k}-${f}`, class: 'num', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `msg-map-${k}` });
       return el(
         'fieldset',
@@ -146,7 +173,7 @@ export class MapPanel {
         el('div', { class: 'msg', id: `msg-map-${k}`, role: 'alert', 'aria-live': 'assertive' }),
       );
     };
-    const quantity = el('select', { id: 'map-quantity' }, ...MAP_QUANTITIES.map(([v, text]) => el('option', { value: v, text })));
+    const quantity = el('select', { id: 'map-quantity' });
     $('map-tools').append(
       axisRow('x'),
       axisRow('y'),
@@ -160,9 +187,19 @@ export class MapPanel {
     );
   }
 
+  /** The choices of the axes and the quantity in unit system `units`, once per system. */
+  options(units) {
+    if (this.units === units) return;
+    this.units = units;
+    const axis = (a) => el('option', { value: a.name, text: `${a.sym} — ${a.label}${a.unit ? ` (${a.unit})` : ''}` });
+    for (const k of ['x', 'y']) $(`map-${k}`).replaceChildren(...mapAxes(units).map(axis));
+    $('map-quantity').replaceChildren(...mapQuantities(units).map(([v, text]) => el('option', { value: v, text })));
+  }
+
   /** The state's map settings in the controls. */
   sync() {
     const s = this.getState();
+    this.options(s.units);
     for (const k of ['x', 'y']) {
       $(`map-${k}`).value = s[`map-${k}`];
       for (const f of ['min', 'max', 'points']) {
@@ -183,6 +220,16 @@ export class MapPanel {
     const fixed = s['map-x'] === 'omega' || s['map-y'] === 'omega' ? '' : ` at ω = ${fmt(s.omega)}`;
     const best = s.f2 < 0 || s['map-x'] === 'f2' || s['map-y'] === 'f2' ? ' (for η and A_n under a load f₂ < 0, the most negative: the most work done against the load)' : '';
     const model = mapRun(s).model === 'clutch' ? 'ideal clutch (λ → ∞)' : 'penalty model';
+    if (s.units === 'si') {
+      const at = s['map-x'] === 'freq' || s['map-y'] === 'freq' ? '' : ` at f = ${fmt(s.freq)} Hz`;
+      const v = s['target-speed'];
+      const by = s.targetBy === 'eta' ? 'the highest |η|' : 'the least input power';
+      const marks = v > 0
+        ? `the diamond the cell of ${by} among those that reach the required speed v* = ${fmt(v)} m/s; the cells that do not are washed out, and the green line is where v̄₂ = v*`
+        : 'the diamond the best cell: the largest value (for η and P under a load F₂ < 0, the most negative); set a required speed v* to mark where the drive meets it';
+      $('map-info').textContent = `Every cell is a steady state of this drive (${model}), by the exact integrator${at}, with the other quantities in effect. The ring marks the drive in effect, ${marks}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
+      return;
+    }
     $('map-info').textContent = `Every cell is a steady state of the ${model}, by the exact integrator${fixed}, with the other parameters in effect. The ring marks the state in effect, the diamond the best cell: the largest value${best}. Click a cell (or focus the map, move with the arrow keys and press Enter) to set ${x.sym} and ${y.sym} to its values.`;
   }
 
@@ -351,10 +398,11 @@ export class MapPanel {
       values.forEach((w, i) => Math.abs(w - v) < Math.abs(values[best] - v) && (best = i));
       return best;
     };
-    const at = (name) => (name === 'omega' ? s.omega : s[mapAxis(name).fields[0]]);
-    const [x, y] = [at(d.map.spec.x.axis), at(d.map.spec.y.axis)];
+    const g = d.map.si ?? d.map;
+    const at = (name) => s[mapAxis(name).fields[0]];
+    const [x, y] = [at(g.spec.x.axis), at(g.spec.y.axis)];
     const inside = (vals, v) => v >= Math.min(vals[0], vals[vals.length - 1]) && v <= Math.max(vals[0], vals[vals.length - 1]);
-    return inside(d.map.x, x) && inside(d.map.y, y) ? { i: nearest(d.map.x, x), j: nearest(d.map.y, y) } : null;
+    return inside(g.x, x) && inside(g.y, y) ? { i: nearest(g.x, x), j: nearest(g.y, y) } : null;
   }
 
   /**
@@ -400,9 +448,10 @@ export class MapPanel {
     }
     const m = d.map;
     const k = j * m.nx + i;
-    const [sx, sy] = [mapAxis(m.spec.x.axis).sym, mapAxis(m.spec.y.axis).sym];
-    Object.assign(h.dataset, { i: String(i), j: String(j), x: String(m.x[i]), y: String(m.y[j]), stage: m.stage });
-    const where = `${sx} = ${fmt(m.x[i])}, ${sy} = ${fmt(m.y[j])}`;
+    const g = m.si ?? m;
+    const [sx, sy] = [mapAxis(g.spec.x.axis).sym, mapAxis(g.spec.y.axis).sym];
+    Object.assign(h.dataset, { i: String(i), j: String(j), x: String(g.x[i]), y: String(g.y[j]), stage: m.stage });
+    const where = m.si ? siWhere(m, i, j, fmt) : `${sx} = ${fmt(m.x[i])}, ${sy} = ${fmt(m.y[j])}`;
     const act = how === 'click' ? 'click' : 'press Enter';
     if (!computed(m.values, k)) {
       h.textContent = `${where}: not computed yet (the refined map is coming in; the colour is the coarse map's).`;
@@ -411,6 +460,13 @@ export class MapPanel {
     for (const f of MAP_FIELDS) h.dataset[f] = String(m.values[f][k]);
     const v = (f) => fmt(m.values[f][k]);
     const steady = m.values.converged[k] ? `steady after ${m.values.periods[k]} periods` : `not steady after ${m.values.periods[k]} periods`;
+    if (m.si && d.perf) {
+      const p = (f) => d.perf[f][k];
+      for (const f of ['speed_m_s', 'power_w', 'input_power_w']) h.dataset[f] = String(p(f));
+      const meets = d.target > 0 ? (p('speed_m_s') >= d.target ? '; reaches v*' : '; short of v*') : '';
+      h.textContent = `${where}: v̄₂ = ${fmt(p('speed_m_s'))} m/s, P = ${watts(p('power_w'))}, P_in = ${watts(p('input_power_w'))}, η = ${fmt(p('eta'))}${meets}; ${steady}${m.stage === 'coarse' ? ' (coarse map)' : ''}. To set ${sx} and ${sy} to these, ${act}.`;
+      return;
+    }
     h.textContent = `${where}: η = ${v('eta')}, mean du₂/dt = ${v('mean_v2')}, A_n = ${v('a_n')}, A_v = ${v('a_v')}; ${steady}${m.stage === 'coarse' ? ' (coarse map)' : ''}. To set ${sx} and ${sy} to these, ${act}.`;
   }
 
@@ -418,8 +474,8 @@ export class MapPanel {
   setCell(i, j) {
     const d = this.drawn;
     if (!d) return;
-    const m = d.map;
-    this.applyState(cellState(this.getState(), m.spec, m.x[i], m.y[j]), cellFields(m.spec));
+    const g = d.map.si ?? d.map;
+    this.applyState(cellState(this.getState(), g.spec, g.x[i], g.y[j]), cellFields(g.spec));
   }
 
   /** A map from the runner: the newest is the one to draw. */
@@ -435,8 +491,11 @@ export class MapPanel {
   request(s) {
     const params = paramsOf(s);
     const settings = mapSettings(s);
-    const spec = specOf(s);
-    return { params, settings, omega: s.omega, spec, key: mapKey(params, s.omega, settings, spec), label: { hash: encodeHash(s), name: runName(settings.model, settings.method) } };
+    const spec = this.paperSpec(s);
+    // In SI the cells are the paper's grid's; the SI grid and m₁ say what they stand for.
+    const si = s.units === 'si' ? { spec: specOf(s), m1: s.m1 } : null;
+    const key = mapKey(params, s.omega, settings, spec) + (si ? JSON.stringify(si) : '');
+    return { params, settings, omega: s.omega, spec, si, key, label: { hash: encodeHash(s), name: runName(settings.model, settings.method) } };
   }
 
   /**
@@ -492,23 +551,40 @@ export class MapPanel {
       values = map.stage === 'partial' ? composite(map, map.coarse, q) : map.values[q];
     } else {
       // Nothing computed yet (or the last map failed): the grid's axes over empty cells.
-      const spec = specOf(s);
+      let request;
       let axes;
       try {
-        axes = this.axes(paramsOf(s), s.omega, spec);
+        request = this.request(s);
+        axes = this.gridOf(request, request.spec);
       } catch {
         return false;
       }
+      const spec = request.spec;
       const n = spec.x.points * spec.y.points;
       const empty = {};
       for (const f of MAP_FIELDS) empty[f] = new Float64Array(n).fill(NaN);
-      map = { spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, values: empty, stage: 'empty' };
+      map = { spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, si: axes.si, values: empty, stage: 'empty', request: { omega: request.omega } };
       values = empty[q];
     }
     // A partial map's contours would trace the seams between its rows and the coarse fill,
     // and cost a third of a frame each time: they wait for the map to be complete.
-    const placed = this.engine.drawMap(this.canvas, map.spec, values, q, s['map-contours'] && map.stage !== 'partial', bestCell(map, values, q, s));
-    this.drawn = { map, placed, best: map.stage === 'refined' || map.stage === 'coarse' ? placed.best : undefined };
+    const contours = s['map-contours'] && map.stage !== 'partial';
+    let placed;
+    let perf = null;
+    const target = s['target-speed'];
+    if (map.si) {
+      // A real drive: the cells' SI values, and the design target's marks (map-si.js).
+      perf = siCells(map, this.wasm);
+      values = perf[SI_MAP_FIELD[q]];
+      const aim = target > 0 ? bestFor(perf, target, s.targetBy) : null;
+      const best = aim ? aim.best?.index : bestCell(map, values, q, s);
+      const speeds = target > 0 ? perf.speed_m_s : new Float64Array(0);
+      placed = this.engine.drawMapSi(this.canvas, map.si.spec, map.si.m1, values, q, contours, best, speeds, target);
+      this.showTarget(map, aim, s);
+    } else {
+      placed = this.engine.drawMap(this.canvas, map.spec, values, q, contours, bestCell(map, values, q, s));
+    }
+    this.drawn = { map, placed, perf, target, best: map.stage === 'refined' || map.stage === 'coarse' ? placed.best : undefined };
     this.drawnAt = now;
     $('map-best').disabled = !this.drawn.best;
     $('export-map-csv').disabled = !(map.stage === 'refined' || map.stage === 'coarse');
@@ -525,13 +601,41 @@ export class MapPanel {
     return true;
   }
 
+  /**
+   * The design target's answer on a map in SI (#map-target): the cell it picks, with its speed
+   * and input power, or plainly that no cell reaches the required speed (and the fastest).
+   */
+  showTarget(map, aim, s) {
+    const out = $('map-target');
+    const v = s['target-speed'];
+    if (!(v > 0)) {
+      out.textContent = 'Set a required speed v* (Design target) to mark on the map where this drive reaches it.';
+      return;
+    }
+    if (map.stage === 'empty') {
+      out.textContent = `Waiting for the map to mark where v̄₂ ≥ ${fmt(v)} m/s.`;
+      return;
+    }
+    const { best, fastest } = aim;
+    const at = (p) => siWhere(map, p.index % map.nx, Math.floor(p.index / map.nx), fmt);
+    const partial = map.stage === 'refined' ? '' : ' (the refined map is still coming in)';
+    if (!best) {
+      const most = fastest ? `; the fastest cell is ${fmt(fastest.speed)} m/s, at ${at(fastest)}` : '';
+      out.textContent = `No cell of this map reaches v* = ${fmt(v)} m/s${most}${partial}.`;
+      return;
+    }
+    const by = s.targetBy === 'eta' ? `the highest |η| (${fmt(best.eta)})` : 'the least input power';
+    out.textContent = `Best cell for v* = ${fmt(v)} m/s: ${at(best)} — v̄₂ = ${fmt(best.speed)} m/s at an input power of ${watts(best.inputPower)}, ${by} among the cells that reach it${partial}.`;
+  }
+
   /** The map drawn, as CSV: the native CLI's columns, with the state and the grid as comments. */
   exportCsv() {
     const m = this.drawn?.map;
     if (!m || !(m.stage === 'refined' || m.stage === 'coarse')) return;
     const { hash, name } = m.label;
     const grid = `${m.nx} x ${m.ny} cells, ${m.stage} map${m.stage === 'coarse' ? ' (the refined map was still being computed)' : ''}; ${name}`;
-    const text = mapCsv(m, { header: ['vibromotor design map', `state ${hash}`, grid] });
+    const header = ['vibromotor design map', `state ${hash}`, grid];
+    const text = m.si ? mapSiCsv(m, this.drawn.perf, { header: [...header, `SI, a drive of m1 = ${m.si.m1} kg`] }) : mapCsv(m, { header });
     download('vibromotor-map.csv', new Blob([text], { type: 'text/csv' }));
   }
 }

@@ -25,7 +25,8 @@ export class MapRunner {
    * @param {object} hooks
    *   pool(): the pool to run on (the curves' pool, or its main-thread stand-in);
    *   ready: a promise settled once the pool can take work;
-   *   axesOf(request, spec): { x, y } — the grid's values, by the engine (`map_axes`);
+   *   axesOf(request, spec): { x, y, si? } — the grid's values, by the engine (`map_axes`), and
+ *     in SI the SI grid they stand for (map-si.js);
    *   onResult(map): a stage finished (map.stage 'coarse' or 'refined');
    *   onPartial(map): rows of the refined stage came in (map.stage 'partial');
    *   onState(state, text, fraction): 'running', 'coarse' (left coarse by a drag), 'done',
@@ -127,7 +128,7 @@ export class MapRunner {
           return;
         }
         const axes = this.axesOf(request, spec);
-        const base = { request, spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, label: request.label };
+        const base = { request, spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, si: axes.si, label: request.label };
         const total = cells(spec);
         const words = stage === 'coarse' && !small ? 'coarse map' : 'map';
         this.onState('running', `computing the ${words}: 0 of ${total.toLocaleString('en')} cells`, 0);

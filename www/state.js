@@ -6,7 +6,7 @@
  * never reaches it, which is what keeps bad input from taking effect.
  */
 import { CONTROLS, FLAGS, MAIN_THREAD_STEPS, WINDOWS, inSystem } from './defs.js';
-import { MAP_DEFAULTS, MAP_KEYS, encodeMap, decodeMap, mapValuesOf } from './map-grid.js';
+import { MAP_DEFAULTS, MAP_DEFAULTS_SI, MAP_KEYS, encodeMap, decodeMap, mapValuesOf, mapInSystem } from './map-grid.js';
 import { METHODS, mainRun } from './runs.js';
 
 /** The default state: the engine's parameters and settings, ω = 0.1, and the page's own. */
@@ -184,6 +184,8 @@ export function linkState(hash, defaults, check) {
   const { values, texts, bad } = decodeHash(hash);
   let next = { ...defaults };
   for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
+  // A link in SI starts from an SI map (the defaults' is the paper's).
+  if (!mapInSystem(next)) next = { ...next, ...(next.units === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS) };
   // One overlay at a time (runs.js): a link asking for both keeps the models'.
   if (next.model === 'both' && next.method === 'both') {
     next.method = defaults.method;

@@ -14,6 +14,7 @@
  * meets the required speed (`targetBands`) and the frequency that meets it best (`bestFor`).
  */
 import { initialOf, paramsOf } from './state.js';
+import { MAP_DEFAULTS, MAP_DEFAULTS_SI, MAP_KEYS, mapInSystem, mapSettingsOf, specOf } from './map-grid.js';
 
 /** The fields of the engine's Drive that the state holds (the initial conditions are shared). */
 export const DRIVE_FIELDS = ['m1', 'm2', 'k', 'c1', 'c2', 'clambda', 'F0', 'F2'];
@@ -92,8 +93,22 @@ export function resolve(next, changed, conv) {
   return mirrored(paperEdit ? siOf(s, conv) : paperOf(s, conv));
 }
 
-/** The fields a system owns, as one object (for the memo's comparison). */
-const owned = (system, s) => Object.fromEntries(SYSTEM_FIELDS[system].map((f) => [f, s[f]]));
+/**
+ * The fields a system owns, as one object (for the memo's comparison), with the map's settings,
+ * whose axes and ranges are the system's too.
+ */
+const owned = (system, s) => Object.fromEntries([...SYSTEM_FIELDS[system], ...MAP_KEYS].map((f) => [f, s[f]]));
+
+/**
+ * The map's settings of state `s` (in its system) converted by the engine into system `to`: the
+ * same physical ranges (ω's axis is f's, μ's m₂'s, n₁'s k's — logarithmic —, …), for the
+ * drive's m₁. A map not of its own system (none should be) starts from `to`'s defaults.
+ */
+function mapSwitched(s, to, conv) {
+  if (!mapInSystem(s)) return to === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS;
+  if (to === 'si') return mapSettingsOf(conv.drive_map_of(specOf(s), s.m1));
+  return mapSettingsOf(conv.drive_map_spec(paramsOf(s), s.omega, specOf(s), s.m1));
+}
 const same = (a, b) => Object.keys(a).every((k) => Object.is(a[k], b[k]));
 
 /**
@@ -107,8 +122,8 @@ export function switchUnits(s, to, memo, conv) {
   if (from === to) return { state: s, memo };
   let next;
   if (memo && memo.to === from && same(owned(from, s), memo.arrived)) next = { ...s, ...memo.left, units: to };
-  else if (to === 'si') next = { ...siOf(s, conv), units: 'si' };
-  else next = { ...s, units: 'paper' };
+  else if (to === 'si') next = { ...siOf(s, conv), ...mapSwitched(s, to, conv), units: 'si' };
+  else next = { ...s, ...mapSwitched(s, to, conv), units: 'paper' };
   return { state: mirrored(next), memo: { to, arrived: owned(to, next), left: owned(from, s) } };
 }
 
@@ -185,12 +200,15 @@ export function presetOf(s, presets) {
 }
 
 /**
- * The state of a drive preset: its drive, frequency and curves' range in SI, starting at rest
+ * The state of a drive preset: its drive, frequency, curves' and map's ranges in SI, starting at rest
  * (a real drive is switched on from rest; the steady state does not depend on it).
  */
 export function presetState(s, preset) {
   const [lo, hi] = preset.range;
-  return { ...s, ...preset.drive, freq: preset.freq, 'freq-min': lo, 'freq-max': hi, u1: 0, u2: 0, v1: 0, v2: 0, units: 'si', 'target-load': -preset.drive.F2 };
+  // The map: f over the curves' range by m₂ over the preset's range of bodies.
+  const [light, heavy] = preset.bodyRange;
+  const map = { 'map-x': 'freq', 'map-x-min': lo, 'map-x-max': hi, 'map-x-log': false, 'map-y': 'm2', 'map-y-min': light, 'map-y-max': heavy, 'map-y-log': true };
+  return { ...s, ...preset.drive, ...map, freq: preset.freq, 'freq-min': lo, 'freq-max': hi, u1: 0, u2: 0, v1: 0, v2: 0, units: 'si', 'target-load': -preset.drive.F2 };
 }
 
 /**

@@ -3,7 +3,7 @@
  * exports, the share link and the URL hash. Each takes what it needs as arguments, so
  * main.js stays about the flow of an edit.
  */
-import { download, historyCsv, sweepCsv } from './export.js';
+import { download, historyCsv, sweepCsv, sweepSiCsv } from './export.js';
 import { encodeHash } from './state.js';
 import { comparisonOf, historyRuns, namesOf } from './runs.js';
 
@@ -77,7 +77,7 @@ export function wireAnimation(schematic) {
 }
 
 /** The CSV buttons of the history and of the curves; `sim` is the engine adapter. */
-export function wireExports({ sim, getState, getCurves, getSummary }) {
+export function wireExports({ sim, conv, getState, getCurves, getSummary }) {
   const stamp = () => `state ${encodeHash(getState())}`;
   $('export-history-csv').addEventListener('click', () => {
     const state = getState();
@@ -100,11 +100,15 @@ export function wireExports({ sim, getState, getCurves, getSummary }) {
   $('export-sweep-csv').addEventListener('click', () => {
     const curves = getCurves();
     if (!curves) return; // the button is disabled then
-    const grid = `${curves.omegas.length} points of omega, ${curves.stage} grid${curves.stage === 'coarse' ? ' (the refined curves were still being computed)' : ''}`;
     // The curves' own state and model names: a newer sweep may still be running.
     const { hash, names, runs } = curves.label;
+    const si = getState().units === 'si';
+    const grid = `${curves.omegas.length} points of ${si ? 'f' : 'omega'}, ${curves.stage} grid${curves.stage === 'coarse' ? ' (the refined curves were still being computed)' : ''}`;
     const what = names.filter(Boolean).join('; drawn on top: ');
-    const text = sweepCsv(curves, runs, { header: ['vibromotor characteristics against omega', `state ${hash}`, grid, `runs: ${what}`] });
+    const header = [`vibromotor characteristics against ${si ? 'f (Hz), SI' : 'omega'}`, `state ${hash}`, grid, `runs: ${what}`];
+    // A real drive's curves in SI, for the m1 they were computed for (units.js' curvesSi).
+    const m1 = curves.label.m1 ?? getState().m1;
+    const text = si ? sweepSiCsv(curves, runs, m1, conv, { header: [...header, `a drive of m1 = ${m1} kg`] }) : sweepCsv(curves, runs, { header });
     download('vibromotor-curves.csv', new Blob([text], { type: 'text/csv' }));
   });
 }

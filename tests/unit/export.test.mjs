@@ -2,7 +2,7 @@
 // words without commas (a legend name such as "penalty model, exact" holds one).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { sweepCsv } from '../../www/export.js';
+import { sweepCsv, sweepSiCsv } from '../../www/export.js';
 import { FIELDS } from '../../www/sweep-pool.js';
 
 const result = (scale) => Object.fromEntries(FIELDS.map((f, k) => [f, Float64Array.of(0.1 * (k + 1) * scale, 0.2 * (k + 1) * scale)]));
@@ -25,4 +25,29 @@ test('without an overlay, only the main run\'s rows', () => {
   const lines = sweepCsv({ primary: result(1), overlay: null }, [{ model: 'clutch', method: 'exact' }, null]).trimEnd().split('\n');
   assert.equal(lines.length, 3);
   assert.ok(lines.slice(1).every((l) => l.startsWith('clutch,exact,')));
+});
+
+test('in SI the curves have the CLI’s SI columns, each number the engine’s performance', () => {
+  const curves = { omegas: Float64Array.of(10, 20), primary: result(1), overlay: result(2) };
+  const runs = [{ model: 'penalty', method: 'exact' }, { model: 'clutch', method: 'exact' }];
+  // The engine's performance_packed stands in as the issue defines it: P_in = m₁·A_v·f.
+  const conv = {
+    performance_packed(omegas, v, an, av, eta, m1) {
+      const n = omegas.length;
+      const out = new Float64Array(6 * n);
+      for (let i = 0; i < n; i++) {
+        const f = omegas[i] / (2 * Math.PI);
+        [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
+      }
+      return out;
+    },
+  };
+  const lines = sweepSiCsv(curves, runs, 0.05, conv, { header: ['m1 = 0.05 kg'] }).trimEnd().split('\n');
+  assert.equal(lines[1], 'model,method,freq_hz,speed_m_s,useful_work_j,power_w,input_power_w,eta,energy_residual,periods,converged');
+  const rows = lines.slice(2).map((l) => l.split(','));
+  assert.equal(rows.length, 4);
+  assert.deepEqual(rows[3].slice(0, 2), ['clutch', 'exact']);
+  assert.equal(Number(rows[1][2]), 20 / (2 * Math.PI));
+  assert.equal(Number(rows[3][6]), 0.05 * curves.overlay.a_v[1] * (20 / (2 * Math.PI)));
+  assert.equal(Number(rows[0][8]), curves.primary.energy_residual[0]);
 });

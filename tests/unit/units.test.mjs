@@ -33,6 +33,24 @@ const conv = {
     }
     return out;
   },
+  // The map's axes: ω ↔ f, n₁ ↔ k (logarithmic), the others per unit of m₁.
+  drive_map_of(spec, m1) {
+    const si = { omega: 'freq', mu: 'm2', h1: 'c1', h2: 'c2', h: 'c', n1: 'k', a: 'F0', f2: 'F2', lambda: 'clambda' };
+    const axis = (a) => {
+      const v = (x) => (a.axis === 'omega' ? x / (2 * Math.PI) : a.axis === 'n1' ? x * x * m1 : x * m1);
+      return { axis: si[a.axis], min: v(a.min), max: v(a.max), points: a.points, log: a.log || a.axis === 'n1' };
+    };
+    return { x: axis(spec.x), y: axis(spec.y) };
+  },
+  drive_map_spec(params, omega, spec, m1) {
+    const paper = { freq: 'omega', m2: 'mu', c1: 'h1', c2: 'h2', c: 'h', k: 'n1', F0: 'a', F2: 'f2', clambda: 'lambda' };
+    const axis = (a) => {
+      if (!(a.axis in paper)) throw new Error(`axis must be one of the SI quantities, got ${a.axis}`);
+      const v = (x) => (a.axis === 'freq' ? 2 * Math.PI * x : a.axis === 'k' ? Math.sqrt(x / m1) : x / m1);
+      return { axis: paper[a.axis], min: v(a.min), max: v(a.max), points: a.points, log: a.log };
+    };
+    return { x: axis(spec.x), y: axis(spec.y) };
+  },
 };
 
 const PAPER = { mu: 2, h1: 0.1, h2: 0.1, n1: 1, a: 0.5, f2: 0.001, lambda: 100, initial: { u1: 0, u2: 0, v1: 0.05, v2: 0.15 } };
@@ -78,6 +96,35 @@ test('paper → SI → paper restores the paper’s fields exactly; an edit in b
   const after = switchUnits(edited, 'paper', to.memo, conv);
   assert.equal(after.state.mu, 0.5 / paper.m1);
   assert.equal(switchUnits(paper, 'paper', null, conv).state, paper);
+});
+
+test('a switch of systems takes the map along: the same physical ranges, and back exactly', () => {
+  const paper = { ...DEFAULTS, 'map-y': 'n1', 'map-y-min': 0.5, 'map-y-max': 2, 'map-y-log': false };
+  const to = switchUnits(paper, 'si', null, conv);
+  const s = to.state;
+  assert.deepEqual([s['map-x'], s['map-y']], ['freq', 'k']);
+  assert.equal(s['map-x-min'], paper['map-x-min'] / (2 * Math.PI));
+  assert.equal(s['map-y-min'], 0.5 * 0.5 * s.m1);
+  assert.equal(s['map-y-log'], true, 'k takes only a logarithmic axis');
+  assert.equal(s['map-x-points'], paper['map-x-points']);
+  const back = switchUnits(s, 'paper', to.memo, conv).state;
+  for (const k of ['map-x', 'map-x-min', 'map-x-max', 'map-y', 'map-y-min', 'map-y-max', 'map-y-log']) assert.equal(back[k], paper[k], k);
+  // The map edited in SI: converted back by the engine, not restored.
+  const edited = switchUnits({ ...paperOf(s, conv), 'map-x-max': 1 }, 'paper', to.memo, conv).state;
+  assert.equal(edited['map-x'], 'omega');
+  assert.equal(edited['map-x-max'], 2 * Math.PI);
+  assert.equal(edited['map-y-log'], true);
+});
+
+test('a state in SI has an SI map: from a preset, and from a link without one', () => {
+  const pipe = presetState(DEFAULTS, DRIVE_PRESETS.pipe);
+  assert.deepEqual([pipe['map-x'], pipe['map-x-min'], pipe['map-x-max'], pipe['map-y']], ['freq', 5, 200, 'm2']);
+  assert.deepEqual([pipe['map-y-min'], pipe['map-y-max']], DRIVE_PRESETS.pipe.bodyRange);
+  const bare = linkState('#units=si&m1=0.05', DEFAULTS, () => null).next;
+  assert.deepEqual([bare['map-x'], bare['map-y']], ['freq', 'm2']);
+  const own = linkState('#units=si&map-x=k&map-x-min=100&map-x-max=10000&map-x-log=1', DEFAULTS, () => null);
+  assert.deepEqual(own.bad, []);
+  assert.deepEqual([own.next['map-x'], own.next['map-x-max'], own.next['map-y']], ['k', 10000, 'm2']);
 });
 
 test('each system links only its own fields; an SI link round-trips', () => {
