@@ -336,19 +336,20 @@ fn a_drives_map_washes_out_the_cells_short_of_its_target_speed() {
     // Every cell the same value; the speed rises along x, and the target lies mid-way.
     let values = vec![0.5; 20];
     let speeds: Vec<f64> = (0..20).map(|k| (k % 5) as f64).collect();
-    let plain = sim
-        .draw_map_si(
+    let draw = |best: Option<usize>, speeds: &[f64], target: f64| {
+        sim.draw_map_si(
             c.clone(),
             spec.clone(),
             0.05,
             &values,
             "a_v",
             false,
-            None,
-            &[],
-            0.0,
+            best,
+            speeds,
+            target,
         )
-        .unwrap();
+    };
+    let plain = draw(None, &[], 0.0).unwrap();
     let get = |k: &str| {
         js_sys::Reflect::get(&plain, &k.into())
             .unwrap()
@@ -362,18 +363,7 @@ fn a_drives_map_washes_out_the_cells_short_of_its_target_speed() {
         at(&before, 800, (right - 5, middle)),
     );
     assert_eq!(l0, r0, "one value, one colour");
-    sim.draw_map_si(
-        c.clone(),
-        spec.clone(),
-        0.05,
-        &values,
-        "a_v",
-        false,
-        Some(19),
-        &speeds,
-        2.5,
-    )
-    .unwrap();
+    draw(Some(19), &speeds, 2.5).unwrap();
     let after = pixels(&c);
     let (l1, r1) = (
         at(&after, 800, (left + 5, middle)),
@@ -385,19 +375,7 @@ fn a_drives_map_washes_out_the_cells_short_of_its_target_speed() {
     );
     assert_eq!(r1, r0, "meeting it: as it was");
     // The speeds must be one per cell.
-    let e = sim
-        .draw_map_si(
-            c.clone(),
-            spec,
-            0.05,
-            &values,
-            "a_v",
-            false,
-            None,
-            &speeds[..7],
-            2.5,
-        )
-        .unwrap_err();
+    let e = draw(None, &speeds[..7], 2.5).unwrap_err();
     assert!(message(e).contains("as many speeds"));
 }
 

@@ -4,6 +4,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { sweepCsv, sweepSiCsv } from '../../www/export.js';
 import { FIELDS } from '../../www/sweep-pool.js';
+import { performancePacked } from './fakes.mjs';
 
 const result = (scale) => Object.fromEntries(FIELDS.map((f, k) => [f, Float64Array.of(0.1 * (k + 1) * scale, 0.2 * (k + 1) * scale)]));
 
@@ -31,17 +32,7 @@ test('in SI the curves have the CLI’s SI columns, each number the engine’s p
   const curves = { omegas: Float64Array.of(10, 20), primary: result(1), overlay: result(2) };
   const runs = [{ model: 'penalty', method: 'exact' }, { model: 'clutch', method: 'exact' }];
   // The engine's performance_packed stands in as the issue defines it: P_in = m₁·A_v·f.
-  const conv = {
-    performance_packed(omegas, v, an, av, eta, m1) {
-      const n = omegas.length;
-      const out = new Float64Array(6 * n);
-      for (let i = 0; i < n; i++) {
-        const f = omegas[i] / (2 * Math.PI);
-        [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
-      }
-      return out;
-    },
-  };
+  const conv = { performance_packed: performancePacked };
   const lines = sweepSiCsv(curves, runs, 0.05, conv, { header: ['m1 = 0.05 kg'] }).trimEnd().split('\n');
   assert.equal(lines[1], 'model,method,freq_hz,speed_m_s,useful_work_j,power_w,input_power_w,eta,energy_residual,periods,converged');
   const rows = lines.slice(2).map((l) => l.split(','));

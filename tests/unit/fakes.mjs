@@ -15,6 +15,21 @@ export const DEFAULTS = defaultState(ENGINE_PARAMS, ENGINE_SETTINGS, 0.1);
  * method has no time step (steps_per_period 0) and its η differs from Newmark's by 1e-6
  * relative; `exactFails` makes the exact method refuse.
  */
+/**
+ * The engine's performance_packed as the issue defines it (f = ω/2π, m₁·A_n, P = m₁·A_n·f,
+ * P_in = m₁·A_v·f): only what the page's SI logic is checked against; the real one is the
+ * engine's, tested in Rust and against the native CLI end to end.
+ */
+export function performancePacked(omegas, v, an, av, eta, m1) {
+  const n = omegas.length;
+  const out = new Float64Array(6 * n);
+  for (let i = 0; i < n; i++) {
+    const f = omegas[i] / (2 * Math.PI);
+    [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
+  }
+  return out;
+}
+
 export function fakeWasm({ stepsPerPeriod = 1000, exactFails = false } = {}) {
   const made = [];
   class Simulator {

@@ -6,19 +6,14 @@ import assert from 'node:assert/strict';
 import { MAP_FIELDS, MAP_AXES_SI, cellState, cellFields, mapAxes, mapAxis, mapInSystem, MAP_DEFAULTS_SI } from '../../www/map-grid.js';
 import { siCells, mapSiCsv, siWhere, SI_MAP_FIELD } from '../../www/map-si.js';
 import { fmt } from '../../www/readouts.js';
+import { performancePacked } from './fakes.mjs';
 
-/** The engine's performance: f = ω/2π, P = m₁·A_n·f, P_in = m₁·A_v·f (here only to check against). */
+/** The engine's performance (fakes.mjs), counting its calls. */
 const conv = {
   calls: 0,
-  performance_packed(omegas, v, an, av, eta, m1) {
+  performance_packed(...args) {
     this.calls++;
-    const n = omegas.length;
-    const out = new Float64Array(6 * n);
-    for (let i = 0; i < n; i++) {
-      const f = omegas[i] / (2 * Math.PI);
-      [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
-    }
-    return out;
+    return performancePacked(...args);
   },
 };
 

@@ -8,6 +8,7 @@ import { DRIVE_PRESETS } from '../../www/defs.js';
 import { defaultState, encodeHash, linkState, pageCheck } from '../../www/state.js';
 import { resolve, switchUnits, targetBands, bestFor, targetText, curvesSi, presetOf, presetState, paperOf } from '../../www/units.js';
 import { watts, fmt } from '../../www/readouts.js';
+import { performancePacked } from './fakes.mjs';
 
 /** The engine's conversion, as the issue defines it (μ = m₂/m₁, h = c/m₁, n₁ = √(k/m₁), …). */
 const conv = {
@@ -24,15 +25,7 @@ const conv = {
     return 2 * Math.PI * f;
   },
   freq_of_omega: (w) => w / (2 * Math.PI),
-  performance_packed(omegas, v, an, av, eta, m1) {
-    const n = omegas.length;
-    const out = new Float64Array(6 * n);
-    for (let i = 0; i < n; i++) {
-      const f = omegas[i] / (2 * Math.PI);
-      [f, v[i], m1 * an[i], m1 * an[i] * f, m1 * av[i] * f, eta[i]].forEach((x, b) => (out[b * n + i] = x));
-    }
-    return out;
-  },
+  performance_packed: performancePacked,
   // The map's axes: ω ↔ f, n₁ ↔ k (logarithmic), the others per unit of m₁.
   drive_map_of(spec, m1) {
     const si = { omega: 'freq', mu: 'm2', h1: 'c1', h2: 'c2', h: 'c', n1: 'k', a: 'F0', f2: 'F2', lambda: 'clambda' };
