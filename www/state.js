@@ -172,6 +172,12 @@ const PARTS_TIME = 1500;
 /** The page's flags that a link may hold, besides the controls' values. */
 const FLAG_KEYS = ['model', 'method', 'rule', 'dtAuto', 'sameH', 'log', 'window', 'periodsAuto', 'units', 'targetBy'];
 
+/**
+ * The state with a map of its own unit system: a link in SI starts from an SI map (the
+ * defaults' is the paper's), and a state that falls back to the defaults' system takes theirs.
+ */
+const withSystemMap = (s) => (mapInSystem(s) ? s : { ...s, ...(s.units === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS) });
+
 /** Two frictions that differ cannot be "the same friction". */
 const sameness = (s) => (s.h1 === s.h2 ? s : { ...s, sameH: false });
 
@@ -184,8 +190,7 @@ export function linkState(hash, defaults, check) {
   const { values, texts, bad } = decodeHash(hash);
   let next = { ...defaults };
   for (const k of FLAG_KEYS) if (k in values) next[k] = values[k];
-  // A link in SI starts from an SI map (the defaults' is the paper's).
-  if (!mapInSystem(next)) next = { ...next, ...(next.units === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS) };
+  next = withSystemMap(next);
   // One overlay at a time (runs.js): a link asking for both keeps the models'.
   if (next.model === 'both' && next.method === 'both') {
     next.method = defaults.method;
@@ -223,6 +228,7 @@ export function linkStateByParts({ next, values, texts, bad }, defaults, runs) {
   if (runs(kept)) kept = { ...defaults };
   // The map's settings run nothing here (they were checked with the link's parameters).
   for (const k of MAP_KEYS) kept[k] = next[k];
+  kept = withSystemMap(kept);
   for (const c of CONTROLS) {
     if (!(c.name in values) || next[c.name] === kept[c.name]) continue;
     const cand = sameness({ ...kept, [c.name]: next[c.name] });

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { DRIVE_PRESETS } from '../../www/defs.js';
-import { defaultState, encodeHash, linkState, pageCheck } from '../../www/state.js';
+import { defaultState, encodeHash, linkState, linkStateByParts, pageCheck } from '../../www/state.js';
 import { resolve, switchUnits, targetBands, bestFor, targetText, curvesSi, presetOf, presetState, paperOf } from '../../www/units.js';
 import { watts, fmt } from '../../www/readouts.js';
 import { performancePacked } from './fakes.mjs';
@@ -118,6 +118,9 @@ test('a state in SI has an SI map: from a preset, and from a link without one', 
   const own = linkState('#units=si&map-x=k&map-x-min=100&map-x-max=10000&map-x-log=1', DEFAULTS, () => null);
   assert.deepEqual(own.bad, []);
   assert.deepEqual([own.next['map-x'], own.next['map-x-max'], own.next['map-y']], ['k', 10000, 'm2']);
+  // A link whose system cannot run falls back to the defaults' system, and to their map.
+  const fallback = linkStateByParts(own, DEFAULTS, (t) => (t.units === 'si' ? 'too costly' : null));
+  assert.deepEqual([fallback.units, fallback['map-x'], fallback['map-y']], ['paper', 'omega', 'mu']);
 });
 
 test('each system links only its own fields; an SI link round-trips', () => {
