@@ -370,13 +370,23 @@ pub fn draw<DB: DrawingBackend>(
             Some((what, at)) if wide => vec![what.to_string(), format!("at {at}")],
             _ => vec![words.clone()],
         };
-        draw_note(
-            root,
-            (place.left + px(6.0), place.top + px(6.0)),
-            &font,
-            &lines,
-            px(4.0),
-        )?;
+        // The note goes to the bottom corner when the diamond would be under it at the top.
+        let mut note_w = 0;
+        let mut line_h = 0;
+        for line in &lines {
+            let (w, h) = root.estimate_text_size(line, &font).map_err(failed)?;
+            (note_w, line_h) = (note_w.max(w as i32), line_h.max(h as i32));
+        }
+        let pad = px(4.0);
+        let note_h = line_h * lines.len() as i32 + 2 * pad;
+        let top = place.top + px(6.0);
+        let covered = cx - r <= place.left + px(6.0) + note_w + 2 * pad && cy - r <= top + note_h;
+        let y = if covered {
+            place.bottom - px(6.0) - note_h
+        } else {
+            top
+        };
+        draw_note(root, (place.left + px(6.0), y), &font, &lines, pad)?;
     }
     Ok(place)
 }
