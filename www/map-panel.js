@@ -167,7 +167,7 @@ export class MapPanel {
         el('legend', { text: k === 'x' ? 'x axis (along a row)' : 'y axis (row to row)' }),
         el('label', { class: 'map-param' }, 'parameter ', select),
         el('label', {}, 'from ', num('min', 'decimal')),
-        el('label', {}, 'to ', num('max', 'decimal')),
+        el('label', {}, 'to ', num('max', 'decimal'), el('span', { class: 'unit', id: `map-${k}-unit` })),
         el('label', {}, 'points ', num('points', 'numeric')),
         el('label', { class: 'check' }, el('input', { type: 'checkbox', id: `map-${k}-log` }), ' logarithmic'),
         el('div', { class: 'msg', id: `msg-map-${k}`, role: 'alert', 'aria-live': 'assertive' }),
@@ -210,6 +210,8 @@ export class MapPanel {
     }
     $('map-quantity').value = s['map-quantity'];
     $('map-contours').checked = s['map-contours'];
+    // In SI the range's unit follows the "to" field (the axis' choice names it too).
+    for (const k of ['x', 'y']) $(`map-${k}-unit`).textContent = mapAxis(s[`map-${k}`])?.unit ?? '';
     this.describe();
   }
 
@@ -508,7 +510,17 @@ export class MapPanel {
       this.dirty = true;
       return;
     }
-    const request = this.request(this.getState());
+    let request;
+    try {
+      request = this.request(this.getState());
+    } catch (e) {
+      // A state whose map the engine refuses (it should not pass the checks): the map goes,
+      // and says why, rather than the edit that led here failing.
+      this.key = null;
+      this.runner.cancel();
+      this.runner.onError(this.engine.messageOf(e));
+      return;
+    }
     if (request.key === this.key) {
       // The same map: only its marks may have moved.
       this.dirty = true;
@@ -545,7 +557,8 @@ export class MapPanel {
     this.dirtyFlag = false;
     const s = this.getState();
     const q = s['map-quantity'];
-    let map = this.shown;
+    // A map of the other unit system (just switched from) is not this state's map.
+    let map = this.shown && Boolean(this.shown.si) === (s.units === 'si') ? this.shown : null;
     let values;
     if (map) {
       values = map.stage === 'partial' ? composite(map, map.coarse, q) : map.values[q];
@@ -606,14 +619,20 @@ export class MapPanel {
    * and input power, or plainly that no cell reaches the required speed (and the fastest).
    */
   showTarget(map, aim, s) {
+    // A polite live region: rewritten once a stage, not at each row of a partial map, so that
+    // a screen reader is not made to read it every 120 ms.
+    if (map.stage === 'partial') return;
     const out = $('map-target');
+    const say = (text) => {
+      if (out.textContent !== text) out.textContent = text;
+    };
     const v = s['target-speed'];
     if (!(v > 0)) {
-      out.textContent = 'Set a required speed v* (Design target) to mark on the map where this drive reaches it.';
+      say('Set a required speed v* (Design target) to mark on the map where this drive reaches it.');
       return;
     }
     if (map.stage === 'empty') {
-      out.textContent = `Waiting for the map to mark where v̄₂ ≥ ${fmt(v)} m/s.`;
+      say(`Waiting for the map to mark where v̄₂ ≥ ${fmt(v)} m/s.`);
       return;
     }
     const { best, fastest } = aim;
@@ -621,11 +640,11 @@ export class MapPanel {
     const partial = map.stage === 'refined' ? '' : ' (the refined map is still coming in)';
     if (!best) {
       const most = fastest ? `; the fastest cell is ${fmt(fastest.speed)} m/s, at ${at(fastest)}` : '';
-      out.textContent = `No cell of this map reaches v* = ${fmt(v)} m/s${most}${partial}.`;
+      say(`No cell of this map reaches v* = ${fmt(v)} m/s${most}${partial}.`);
       return;
     }
     const by = s.targetBy === 'eta' ? `the highest |η| (${fmt(best.eta)})` : 'the least input power';
-    out.textContent = `Best cell for v* = ${fmt(v)} m/s: ${at(best)} — v̄₂ = ${fmt(best.speed)} m/s at an input power of ${watts(best.inputPower)}, ${by} among the cells that reach it${partial}.`;
+    say(`Best cell for v* = ${fmt(v)} m/s: ${at(best)} — v̄₂ = ${fmt(best.speed)} m/s at an input power of ${watts(best.inputPower)}, ${by} among the cells that reach it${partial}.`);
   }
 
   /** The map drawn, as CSV: the native CLI's columns, with the state and the grid as comments. */

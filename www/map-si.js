@@ -29,13 +29,19 @@ function cellOmegas(map) {
 /**
  * The SI performance of every cell of a map in SI: { freq_hz, speed_m_s, useful_work_j,
  * power_w, input_power_w, eta } as Float64Arrays, row-major. A partial map's cells not yet
- * computed take the coarse map's nearest values, as its colours do (`composite`).
+ * computed take the coarse map's nearest cell in SI, as its colours do (`composite`).
  */
 export function siCells(map, conv) {
   const n = map.nx * map.ny;
-  const values = MADE_OF.map((f) => (map.stage === 'partial' ? composite(map, map.coarse, f) : map.values[f]));
-  const data = conv.performance_packed(cellOmegas(map), ...values, map.si.m1);
-  return Object.fromEntries(PERFORMANCE_FIELDS.map((f, b) => [f, data.subarray(b * n, (b + 1) * n)]));
+  const data = conv.performance_packed(cellOmegas(map), ...MADE_OF.map((f) => map.values[f]), map.si.m1);
+  const perf = Object.fromEntries(PERFORMANCE_FIELDS.map((f, b) => [f, data.subarray(b * n, (b + 1) * n)]));
+  if (map.stage !== 'partial' || !map.coarse) return perf;
+  // The coarse map's cells in SI at their own frequencies, then filled in where the refined
+  // rows are not in yet: each power stays paired with the ω it was computed at.
+  const coarse = siCells(map.coarse, conv);
+  const both = (m, values) => ({ nx: m.nx, ny: m.ny, values: { ...values, converged: m.values.converged } });
+  const [refined, filler] = [both(map, perf), both(map.coarse, coarse)];
+  return Object.fromEntries(PERFORMANCE_FIELDS.map((f) => [f, composite(refined, filler, f)]));
 }
 
 /**

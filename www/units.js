@@ -102,12 +102,23 @@ const owned = (system, s) => Object.fromEntries([...SYSTEM_FIELDS[system], ...MA
 /**
  * The map's settings of state `s` (in its system) converted by the engine into system `to`: the
  * same physical ranges (ω's axis is f's, μ's m₂'s, n₁'s k's — logarithmic —, …), for the
- * drive's m₁. A map not of its own system (none should be) starts from `to`'s defaults.
+ * drive's m₁. A map not of its own system (none should be), or one the engine refuses in `to`,
+ * starts from `to`'s defaults.
  */
 function mapSwitched(s, to, conv) {
-  if (!mapInSystem(s)) return to === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS;
-  if (to === 'si') return mapSettingsOf(conv.drive_map_of(specOf(s), s.m1));
-  return mapSettingsOf(conv.drive_map_spec(paramsOf(s), s.omega, specOf(s), s.m1));
+  const defaults = to === 'si' ? MAP_DEFAULTS_SI : MAP_DEFAULTS;
+  if (!mapInSystem(s)) return defaults;
+  try {
+    if (to === 'paper') return mapSettingsOf(conv.drive_map_spec(paramsOf(s), s.omega, specOf(s), s.m1));
+    const si = conv.drive_map_of(specOf(s), s.m1);
+    // Checked as the SI map it becomes: a paper range with no SI counterpart (a linear n₁ axis
+    // from 0 is a logarithmic k axis from 0) gives way to the SI defaults, not to a map the
+    // engine would refuse at every edit.
+    conv.drive_map_spec(paramsOf(s), s.omega, si, s.m1);
+    return mapSettingsOf(si);
+  } catch {
+    return defaults;
+  }
 }
 const same = (a, b) => Object.keys(a).every((k) => Object.is(a[k], b[k]));
 

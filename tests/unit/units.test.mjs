@@ -39,6 +39,7 @@ const conv = {
     const paper = { freq: 'omega', m2: 'mu', c1: 'h1', c2: 'h2', c: 'h', k: 'n1', F0: 'a', F2: 'f2', clambda: 'lambda' };
     const axis = (a) => {
       if (!(a.axis in paper)) throw new Error(`axis must be one of the SI quantities, got ${a.axis}`);
+      if (a.log && !(a.min > 0)) throw new Error(`a logarithmic axis must stay above 0, got ${a.min}`);
       const v = (x) => (a.axis === 'freq' ? 2 * Math.PI * x : a.axis === 'k' ? Math.sqrt(x / m1) : x / m1);
       return { axis: paper[a.axis], min: v(a.min), max: v(a.max), points: a.points, log: a.log };
     };
@@ -106,7 +107,10 @@ test('a switch of systems takes the map along: the same physical ranges, and bac
   const edited = switchUnits({ ...paperOf(s, conv), 'map-x-max': 1 }, 'paper', to.memo, conv).state;
   assert.equal(edited['map-x'], 'omega');
   assert.equal(edited['map-x-max'], 2 * Math.PI);
-  assert.equal(edited['map-y-log'], true);
+  assert.equal(edited['map-y-log'], true);  // A range with no SI counterpart (a linear n₁ axis from 0 would be a logarithmic k axis
+  // from 0) gives way to the SI defaults rather than to a map refused at every edit.
+  const fromZero = switchUnits({ ...paper, 'map-y-min': 0 }, 'si', null, conv).state;
+  assert.deepEqual([fromZero['map-x'], fromZero['map-y'], fromZero['map-y-min']], ['freq', 'm2', 0.01]);
 });
 
 test('a state in SI has an SI map: from a preset, and from a link without one', () => {

@@ -277,23 +277,38 @@ pub struct DriveMapSpec {
 
 impl DriveMapSpec {
     /// The paper's grid of this one for the drive of vibrating mass `m1` (kg) whose paper
-    /// parameters are `params` at ω, after every check of the paper's grid: the ranges in SI,
-    /// each corner's quantities as a drive's (messages with units), then the paper's grid.
+    /// parameters are `params` at ω, after every check of the paper's grid, each said in the
+    /// drive's terms where it can be: two axes of one quantity, then each axis' ends as the
+    /// drive's own values (the quantity and its unit named), then the ranges, then the paper's.
     pub fn to_paper(&self, params: &Params, omega: f64, m1: f64) -> Result<MapSpec, Error> {
         // m1 itself is no axis: an unphysical one is refused before any corner is looked at.
         Drive::from_params(params, m1).validate()?;
-        let spec = MapSpec {
-            x: self.x.to_paper(m1, "x")?,
-            y: self.y.to_paper(m1, "y")?,
-        };
+        if self.x.axis.paper().overlaps(self.y.axis.paper()) {
+            return Err(Error::SameQuantity {
+                x: self.x.axis.name(),
+                y: self.y.axis.name(),
+            });
+        }
         for (a, end) in [self.x, self.y]
             .iter()
             .flat_map(|a| [(a.axis, a.min), (a.axis, a.max)])
         {
             a.check(end, params, m1)?;
         }
+        let spec = MapSpec {
+            x: self.x.to_paper(m1, "x")?,
+            y: self.y.to_paper(m1, "y")?,
+        };
         spec.validate(params, omega)?;
         Ok(spec)
+    }
+
+    /// The SI values along both axes, after the checks of their ranges (a grid, not a drive:
+    /// what a range needs to have values at all).
+    pub fn values(&self) -> Result<(Vec<f64>, Vec<f64>), Error> {
+        self.x.to_paper(1.0, "x")?;
+        self.y.to_paper(1.0, "y")?;
+        Ok((self.x.values(), self.y.values()))
     }
 
     /// The SI grid over the paper grid `spec`'s ranges for a drive of vibrating mass `m1`.

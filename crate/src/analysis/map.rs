@@ -113,7 +113,7 @@ impl Axis {
     }
 
     /// Whether two axes would set the same parameter (h sets h1 and h2).
-    fn overlaps(self, other: Axis) -> bool {
+    pub(crate) fn overlaps(self, other: Axis) -> bool {
         self == other
             || matches!(
                 (self, other),

@@ -140,6 +140,16 @@ pub enum Error {
         /// The y parameter.
         y: &'static str,
     },
+    /// A real drive's map has two axes of one quantity.
+    #[error(
+        "the map's axes must set two different quantities, got {x} and {y} (c sets both c1 and c2)"
+    )]
+    SameQuantity {
+        /// The x quantity.
+        x: &'static str,
+        /// The y quantity.
+        y: &'static str,
+    },
     /// A sweep's range is empty or reversed.
     #[error("the ω range must satisfy 0 < omega_min ≤ omega_max, got {min} … {max}")]
     BadRange {

@@ -318,11 +318,25 @@ fn draw_map_chart(
     best: Option<usize>,
     target: Option<(&[f64], f64)>,
 ) -> Result<JsValue, JsValue> {
-    let nx = x.values.len().max(1);
+    let nx = x.values.len();
+    if nx == 0 || y.values.is_empty() || values.len() != nx * y.values.len() {
+        return Err(js_message(&format!(
+            "a map of {nx} × {} cells needs {} values, got {}",
+            y.values.len(),
+            nx * y.values.len(),
+            values.len()
+        )));
+    }
     let chosen = best.filter(|&k| values.get(k).is_some_and(|v| v.is_finite()));
+    // Under a design target the best cell is the page's choice, or none reaches it: the
+    // largest value would then mark a cell the target rules out.
+    let fallback = target.is_none();
     let best = chosen
         .map(|k| (k, values[k]))
         .or_else(|| {
+            if !fallback {
+                return None;
+            }
             values
                 .iter()
                 .copied()
@@ -331,7 +345,11 @@ fn draw_map_chart(
                 .max_by(|a, b| a.1.total_cmp(&b.1))
         })
         .map(|(k, v)| (k, x.values[k % nx], y.values[k / nx], v));
-    let which = if chosen.is_some() { "best" } else { "largest" };
+    let which = match (chosen.is_some(), fallback) {
+        (true, false) => "best for v*:",
+        (true, true) => "best",
+        _ => "largest",
+    };
     // The parameters by their symbols, as the axis captions name them ("ω — …").
     let sym = |g: &MapGrid| {
         g.caption

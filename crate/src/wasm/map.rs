@@ -105,9 +105,8 @@ pub fn drive_map_spec(
 /// coordinates its cells are shown and set at.
 #[wasm_bindgen]
 pub fn drive_map_values(spec: JsValue) -> Result<Vec<f64>, JsValue> {
-    let spec = read_drive_spec(spec)?;
-    let mut out = spec.x.values();
-    out.extend(spec.y.values());
+    let (mut out, y) = read_drive_spec(spec)?.values().map_err(js_error)?;
+    out.extend(y);
     Ok(out)
 }
 
@@ -116,5 +115,11 @@ pub fn drive_map_values(spec: JsValue) -> Result<Vec<f64>, JsValue> {
 /// logarithmic).
 #[wasm_bindgen]
 pub fn drive_map_of(spec: JsValue, m1: f64) -> Result<JsValue, JsValue> {
-    to_js(&DriveMapSpec::of_paper(&read_spec(spec)?, m1))
+    let spec = read_spec(spec)?;
+    spec.x.validate("x").map_err(js_error)?;
+    spec.y.validate("y").map_err(js_error)?;
+    crate::Drive::from_params(&crate::Params::default(), m1)
+        .validate()
+        .map_err(js_error)?;
+    to_js(&DriveMapSpec::of_paper(&spec, m1))
 }

@@ -167,7 +167,8 @@ fn an_unphysical_grid_is_refused_in_si() {
         linear_k.contains("y axis of k must be logarithmic"),
         "{linear_k}"
     );
-    let reversed = refused(axis(DriveAxis::Freq, 200.0, 5.0, 10, false), f);
+    let m2 = axis(DriveAxis::M2, 0.1, 1.0, 10, true);
+    let reversed = refused(axis(DriveAxis::Freq, 200.0, 5.0, 10, false), m2);
     assert!(
         reversed.contains("x axis must run from a smaller value"),
         "{reversed}"
@@ -176,7 +177,40 @@ fn an_unphysical_grid_is_refused_in_si() {
         axis(DriveAxis::C, 0.1, 1.0, 10, false),
         axis(DriveAxis::C2, 0.1, 1.0, 10, false),
     );
-    assert!(same.contains("two different parameters"), "{same}");
+    assert!(
+        same.contains("two different quantities, got c and c2"),
+        "{same}"
+    );
+    // Said in the drive's terms before the grid's: a same axis before a bad end, a bad end
+    // with its unit before the logarithmic axis' "above 0".
+    let twice = refused(
+        axis(DriveAxis::Freq, -1.0, 1.0, 10, false),
+        axis(DriveAxis::Freq, 1.0, 2.0, 10, false),
+    );
+    assert!(twice.contains("got freq and freq"), "{twice}");
+    assert_eq!(
+        refused(f, axis(DriveAxis::M2, 0.0, 1.0, 10, true)),
+        "m2 must be > 0 kg, got 0"
+    );
+    assert_eq!(
+        refused(f, axis(DriveAxis::M2, f64::NAN, 1.0, 10, true)),
+        "m2 must be a finite number (kg), got NaN"
+    );
+    // A grid's values need a grid: no points, or a logarithmic axis through 0, has none.
+    let none = DriveMapSpec {
+        x: axis(DriveAxis::Freq, 1.0, 2.0, 0, false),
+        y: m2,
+    };
+    assert!(none.values().is_err());
+    let through_zero = DriveMapSpec {
+        x: axis(DriveAxis::F2, -1.0, 2.0, 5, true),
+        y: m2,
+    };
+    assert!(through_zero
+        .values()
+        .unwrap_err()
+        .to_string()
+        .contains("above 0"));
 }
 
 #[test]
