@@ -211,7 +211,10 @@ export class MapPanel {
     $('map-quantity').value = s['map-quantity'];
     $('map-contours').checked = s['map-contours'];
     // In SI the range's unit follows the "to" field (the axis' choice names it too).
-    for (const k of ['x', 'y']) $(`map-${k}-unit`).textContent = mapAxis(s[`map-${k}`])?.unit ?? '';
+    for (const k of ['x', 'y']) {
+      const unit = mapAxis(s[`map-${k}`])?.unit;
+      $(`map-${k}-unit`).textContent = unit ? ` ${unit}` : '';
+    }
     this.describe();
   }
 
