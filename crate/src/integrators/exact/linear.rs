@@ -198,6 +198,7 @@ pub(crate) fn build(
             })
         })
         .collect();
+    let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &response, &velocity_terms);
     debug_assert!(basis.len() <= MAX_TERMS);
     let fastest = lambda
         .iter()
@@ -212,7 +213,8 @@ pub(crate) fn build(
         conj,
         response,
         coordinates,
-        velocity_terms,
+        v1_terms,
+        pairs,
         conj_node,
         scan,
     })

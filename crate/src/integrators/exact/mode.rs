@@ -4,6 +4,8 @@
 
 use super::expoly::{Nodes, C64};
 
+const ZERO: C64 = C64::new(0.0, 0.0);
+
 /// Output indices.
 pub(crate) const U1: usize = 0;
 pub(crate) const U2: usize = 1;
@@ -49,9 +51,11 @@ pub(crate) struct Mode {
     /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
     /// Re(Z·harmonic) + constant.
     pub(crate) coordinates: [([f64; 4], C64, f64); 4],
-    /// The basis terms the velocities (v1, v2, w) use, the only ones the quadratic integrals
-    /// need.
-    pub(crate) velocity_terms: Vec<usize>,
+    /// The basis terms v1 uses, for ∫v1·sin ωt.
+    pub(crate) v1_terms: Vec<usize>,
+    /// The pairs of basis terms (s, t) whose products the quadratic integrals (∫v1², ∫v2², ∫w²)
+    /// need, each with its weight (see [`quadratic_pairs`]).
+    pub(crate) pairs: Vec<(usize, usize, f64)>,
     /// For each node, the index of its complex conjugate.
     pub(crate) conj_node: Vec<usize>,
     /// The longest step at which the switching function is sampled to bracket its roots.
@@ -107,6 +111,61 @@ impl std::ops::IndexMut<(usize, usize)> for Response {
         let at = (o * SOURCES + s) * self.terms;
         &mut self.data[at..at + self.terms]
     }
+}
+
+/// Whether output `o` can have a coefficient on term `t`: some source's response has one
+/// there, or the harmonic source's has one on its conjugate (a piece adds the harmonic part's
+/// conjugate there).
+fn uses(response: &Response, conj: &[usize], o: usize, t: usize) -> bool {
+    response
+        .output(o)
+        .enumerate()
+        .any(|(slot, r)| r[t] != ZERO || (slot == HARM && r[conj[t]] != ZERO))
+}
+
+/// The terms and pairs of terms the integrals of a mode's pieces need (the fields `v1_terms`
+/// and `pairs` of [`Mode`]), from the basis terms the velocities use (`velocity`, closed
+/// under conjugation).
+///
+/// A quadratic integral is Σ cₛcₜ∫bₛbₜ over pairs of terms, and real: the pair of the two
+/// conjugate terms contributes the conjugate of the pair's, so only one pair of each
+/// conjugate couple is kept, with weight 2 (1 for a pair that is its own conjugate), times 2
+/// for s ≠ t (the sum runs over s ≤ t). Pairs whose product no velocity output has are left
+/// out: in the free mode, mass 1's terms never meet mass 2's.
+pub(crate) fn quadratic_terms(
+    kind: Kind,
+    conj: &[usize],
+    response: &Response,
+    velocity: &[usize],
+) -> (Vec<usize>, Vec<(usize, usize, f64)>) {
+    let v1_terms = velocity
+        .iter()
+        .copied()
+        .filter(|&t| uses(response, conj, V1, t))
+        .collect();
+    let outputs: &[usize] = if kind == Kind::Engaged {
+        &[V1, V2, W]
+    } else {
+        &[V1, V2]
+    };
+    let mut pairs = Vec::new();
+    for (i, &s) in velocity.iter().enumerate() {
+        for &t in &velocity[i..] {
+            let shared = outputs
+                .iter()
+                .any(|&o| uses(response, conj, o, s) && uses(response, conj, o, t));
+            let (cs, ct) = (conj[s], conj[t]);
+            let mirror = (cs.min(ct), cs.max(ct));
+            let key = (s.min(t), s.max(t));
+            if !shared || mirror < key {
+                continue;
+            }
+            let orbit = if mirror == key { 1.0 } else { 2.0 };
+            let weight = if s == t { 1.0 } else { 2.0 };
+            pairs.push((s, t, orbit * weight));
+        }
+    }
+    (v1_terms, pairs)
 }
 
 impl Mode {

@@ -292,6 +292,8 @@ impl Builder {
                 }
                 v
             });
+        let (v1_terms, pairs) =
+            super::mode::quadratic_terms(kind, &conj, &response, &velocity_terms);
         let conj_node: Vec<usize> = (0..self.nodes.len()).map(conj_node).collect();
         // Sample the switching function at most every half radian of its fastest oscillation,
         // and sixteen times a period of the load.
@@ -312,7 +314,8 @@ impl Builder {
             conj,
             response,
             coordinates,
-            velocity_terms,
+            v1_terms,
+            pairs,
             conj_node,
             scan,
         })

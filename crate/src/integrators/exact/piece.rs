@@ -17,16 +17,18 @@ const ZERO: C64 = C64::new(0.0, 0.0);
 const NOISE: f64 = 1e-13;
 
 /// A mode's motion from one state: each output as one real-valued exponential polynomial.
-/// Everything lives on the stack: a piece is built for every stretch between switches.
 pub(crate) struct Piece<'m> {
     mode: &'m Mode,
     /// e^{iωt₀}.
     z: C64,
-    /// Each output's coefficients over the mode's basis.
-    out: [[C64; MAX_TERMS]; OUTPUTS],
-    /// The switching function's coefficients times each term's exponent ν: with them its
-    /// slope costs two real products a term, as its value does (see `switching_at`).
-    g_rate: [C64; MAX_TERMS],
+    /// Each output's coefficients over the mode's basis, output after output, and then the
+    /// switching function's coefficients times each term's exponent ν (with those its slope
+    /// costs two real products a term, as its value does; see `switching_at`).
+    ///
+    /// Sized to the mode's basis, not to [`MAX_TERMS`]: a fixed block for the largest basis
+    /// (4.6 KB) had to be zeroed for every period, while the fast path's modes use a handful
+    /// of terms.
+    coefficients: Vec<C64>,
 }
 
 impl<'m> Piece<'m> {
@@ -35,8 +37,7 @@ impl<'m> Piece<'m> {
         let mut piece = Self {
             mode,
             z: ZERO,
-            out: [[ZERO; MAX_TERMS]; OUTPUTS],
-            g_rate: [ZERO; MAX_TERMS],
+            coefficients: Vec::with_capacity((OUTPUTS + 1) * mode.basis.len()),
         };
         piece.restart(mode, t0, state, omega);
         piece
@@ -44,9 +45,8 @@ impl<'m> Piece<'m> {
 
     /// Makes this the motion in `mode` from (u1, u2, v1, v2) at t₀, in place.
     ///
-    /// Why in place: the coefficients take `OUTPUTS × MAX_TERMS` numbers (4.6 KB), and a new
-    /// piece zeroes them all, while only the mode's own terms (a handful on the fast path) are
-    /// ever read. A period's pieces reuse one piece, and each start clears only those.
+    /// Why in place: a period's pieces reuse one piece's storage rather than allocate their
+    /// own.
     pub(crate) fn restart(&mut self, mode: &'m Mode, t0: f64, state: [f64; 4], omega: f64) {
         let (s, c) = crate::math::sin_cos(omega * t0);
         let z = C64::new(c, s);
@@ -55,8 +55,10 @@ impl<'m> Piece<'m> {
             *qj = row.iter().zip(&state).map(|(r, x)| r * x).sum::<f64>() + (z * harm).re + cons;
         }
         let n = mode.basis.len();
-        for (o, e) in self.out.iter_mut().enumerate() {
-            e[..n].fill(ZERO);
+        self.coefficients.clear();
+        self.coefficients.resize((OUTPUTS + 1) * n, ZERO);
+        let (outputs, g_rate) = self.coefficients.split_at_mut(OUTPUTS * n);
+        for (o, e) in outputs.chunks_exact_mut(n.max(1)).enumerate() {
             let r: [&[C64]; SOURCES] = std::array::from_fn(|slot| &mode.response[(o, slot)]);
             for t in 0..n {
                 let mut v = r[CONST][t];
@@ -70,14 +72,25 @@ impl<'m> Piece<'m> {
                 e[mode.conj[t]] += h.conj();
             }
         }
-        for (rate, (c, &(node, _))) in self
-            .g_rate
+        for (rate, (c, &(node, _))) in g_rate
             .iter_mut()
-            .zip(self.out[G].iter().zip(&mode.basis))
+            .zip(outputs[G * n..(G + 1) * n].iter().zip(&mode.basis))
         {
             *rate = *c * mode.nodes.get(node);
         }
         (self.mode, self.z) = (mode, z);
+    }
+
+    /// Output `o`'s coefficients over the mode's basis.
+    fn out(&self, o: usize) -> &[C64] {
+        let n = self.mode.basis.len();
+        &self.coefficients[o * n..(o + 1) * n]
+    }
+
+    /// The switching function's coefficients times each term's exponent.
+    fn g_rate(&self) -> &[C64] {
+        let n = self.mode.basis.len();
+        &self.coefficients[OUTPUTS * n..(OUTPUTS + 1) * n]
     }
 
     /// The basis σᵏe^{νσ} at σ (its first `mode.basis.len()` terms).
@@ -106,7 +119,7 @@ impl<'m> Piece<'m> {
 
     /// (u1, u2, v1, v2) where the basis is `basis` (from [`Piece::basis_at`]).
     pub(crate) fn state_from(&self, basis: &[C64; MAX_TERMS]) -> [f64; 4] {
-        [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], basis))
+        [U1, U2, V1, V2].map(|o| self.dot(self.out(o), basis))
     }
 
     /// The switching function and its slope at σ, given e^{νσ} for every node.
@@ -118,7 +131,7 @@ impl<'m> Piece<'m> {
         let (mut g, mut slope) = (0.0, 0.0);
         // A term c·σᵏe^{νσ} has the slope c·(ν·σᵏ + k·σᵏ⁻¹)e^{νσ}: with r = c·ν precomputed,
         // its real parts are Re(c·e) and Re(r·e), two real products each.
-        for ((c, r), &(node, k)) in self.out[G].iter().zip(&self.g_rate).zip(&self.mode.basis) {
+        for ((c, r), &(node, k)) in self.out(G).iter().zip(self.g_rate()).zip(&self.mode.basis) {
             let e = exps[node];
             let ce = c.re * e.re - c.im * e.im;
             let re = r.re * e.re - r.im * e.im;
@@ -163,7 +176,7 @@ impl<'m> Piece<'m> {
         // negative. Otherwise a release, where the relative velocity leaves zero with zero
         // slope, would be taken for a new contact, and the modes would chatter.
         let noise = NOISE
-            * self.out[G][..self.mode.basis.len()]
+            * self.out(G)[..self.mode.basis.len()]
                 .iter()
                 .map(|c| c.l1_norm())
                 .sum::<f64>();
@@ -240,21 +253,59 @@ impl<'m> Piece<'m> {
         b
     }
 
-    /// Where the switching function's slope vanishes in [a, b] (negative at a, positive at b).
+    /// The switching function's slope and curvature at σ.
+    fn slope_and_curvature(&self, sigma: f64) -> (f64, f64) {
+        let exps = self.mode.exps(sigma);
+        let (mut slope, mut curvature) = (0.0, 0.0);
+        // A term c·σᵏe^{νσ} has the slope (r·σᵏ + k·c·σᵏ⁻¹)e^{νσ} with r = c·ν, and the
+        // curvature (r·ν·σᵏ + 2k·r·σᵏ⁻¹ + k(k − 1)·c·σᵏ⁻²)e^{νσ}.
+        for ((c, r), &(node, k)) in self.out(G).iter().zip(self.g_rate()).zip(&self.mode.basis) {
+            let e = exps[node];
+            let rr = *r * self.mode.nodes.get(node);
+            let (ce, re, rre) = ((c * e).re, (r * e).re, (rr * e).re);
+            let kf = k as f64;
+            let p = |j: i32| if j < 0 { 0.0 } else { sigma.powi(j) };
+            let k = k as i32;
+            slope += re * p(k) + kf * ce * p(k - 1);
+            curvature += rre * p(k) + 2.0 * kf * re * p(k - 1) + kf * (kf - 1.0) * ce * p(k - 2);
+        }
+        (slope, curvature)
+    }
+
+    /// Where the switching function's slope vanishes in [a, b] (negative at a, positive at b):
+    /// Newton's method on the slope, kept inside the bracket (bisection where it would leave
+    /// it), until the step is at rounding.
+    ///
+    /// Why Newton and not plain bisection: this runs at every minimum between two samples,
+    /// several a period, and bisection took some fifty evaluations of the motion to reach
+    /// rounding where Newton takes four or five.
     fn slope_root(&self, mut a: f64, mut b: f64, work: &mut u64) -> f64 {
+        let mut x = 0.5 * (a + b);
         for _ in 0..MAX_ROOT_ITERATIONS {
             *work += 1;
-            let mid = 0.5 * (a + b);
-            if mid <= a || mid >= b {
-                break;
-            }
-            if self.switching(mid).1 < 0.0 {
-                a = mid;
+            let (slope, curvature) = self.slope_and_curvature(x);
+            if slope < 0.0 {
+                a = x;
             } else {
-                b = mid;
+                b = x;
             }
+            let step = if curvature > 0.0 {
+                slope / curvature
+            } else {
+                f64::INFINITY
+            };
+            let resolution = 4.0 * f64::EPSILON * b.abs();
+            if b - a <= resolution || step.abs() <= resolution {
+                return x;
+            }
+            let newton = x - step;
+            x = if newton > a && newton < b {
+                newton
+            } else {
+                0.5 * (a + b)
+            };
         }
-        0.5 * (a + b)
+        x
     }
 
     /// The integrals of the characteristics over [0, τ]: ∫v1·sin ωt, ∫v1², ∫v2², ∫w².
@@ -266,46 +317,39 @@ impl<'m> Piece<'m> {
         let power = |t: usize| mode.basis[t].1;
         // ∫v1·sin(ω(t₀ + σ)), sin(ω(t₀ + σ)) = (−iZ·e^{iωσ} + i·conj(Z)·e^{−iωσ})/2.
         let iw = C64::new(0.0, omega);
-        let (up, down) = (
-            C64::new(0.0, -0.5) * self.z,
-            C64::new(0.0, 0.5) * self.z.conj(),
-        );
+        let up = C64::new(0.0, -0.5) * self.z;
         let rotation = cexp(iw * tau);
+        // The term conjugate to t contributes to the e^{−iωσ} half the conjugate of what t
+        // contributes to the e^{iωσ} half: twice the real part of the one half is the whole.
         let mut v1_sin = 0.0;
-        for &t in &mode.velocity_terms {
-            let c = self.out[V1][t];
+        for &t in &mode.v1_terms {
+            let c = self.out(V1)[t];
             if c == ZERO {
                 continue;
             }
             let e = exps[mode.basis[t].0];
             let plus = power_integral(power(t), nu(t) + iw, tau, e * rotation);
-            let minus = power_integral(power(t), nu(t) - iw, tau, e * rotation.conj());
-            v1_sin += (c * (up * plus + down * minus)).re;
+            v1_sin += 2.0 * (c * (up * plus)).re;
         }
         // The quadratic integrals share the integrals of the basis' pairwise products; only
-        // the terms the velocities use take part, and w² only where the coupling dissipates.
+        // the pairs the velocities use take part (`Mode::pairs`, one of each conjugate
+        // couple), and w² only where the coupling dissipates.
         let outputs: &[usize] = if mode.kind == Kind::Engaged {
             &[V1, V2, W]
         } else {
             &[V1, V2]
         };
         let mut sq = [0.0; 3];
-        for (i, &s) in mode.velocity_terms.iter().enumerate() {
-            for &t in &mode.velocity_terms[i..] {
-                let weight = if s == t { 1.0 } else { 2.0 };
-                let mut products = [ZERO; 3];
-                for (p, &o) in products.iter_mut().zip(outputs) {
-                    *p = self.out[o][s] * self.out[o][t];
-                }
-                if products.iter().all(|p| *p == ZERO) {
-                    continue;
-                }
-                let (es, et) = (exps[mode.basis[s].0], exps[mode.basis[t].0]);
-                let pair =
-                    power_integral(power(s) + power(t), nu(s) + nu(t), tau, es * et) * weight;
-                for (acc, p) in sq.iter_mut().zip(products) {
-                    *acc += (p * pair).re;
-                }
+        for &(s, t, weight) in &mode.pairs {
+            let mut products = [ZERO; 3];
+            for (p, &o) in products.iter_mut().zip(outputs) {
+                let c = self.out(o);
+                *p = c[s] * c[t];
+            }
+            let (es, et) = (exps[mode.basis[s].0], exps[mode.basis[t].0]);
+            let pair = power_integral(power(s) + power(t), nu(s) + nu(t), tau, es * et) * weight;
+            for (acc, p) in sq.iter_mut().zip(products) {
+                *acc += (p * pair).re;
             }
         }
         [v1_sin, sq[0], sq[1], sq[2]]
@@ -430,12 +474,12 @@ mod tests {
         /// d/dσ of (u1, u2, v1, v2) at σ, from the basis' exact derivative.
         fn rates(&self, sigma: f64) -> [f64; 4] {
             let v = self.values(sigma);
-            [U1, U2, V1, V2].map(|o| self.dot(&self.out[o], &v.slope))
+            [U1, U2, V1, V2].map(|o| self.dot(self.out(o), &v.slope))
         }
 
         /// The relative velocity w at σ, as the mode computes it (directly, not as v1 − v2).
         fn relative(&self, sigma: f64) -> f64 {
-            self.dot(&self.out[W], &self.values(sigma).value)
+            self.dot(self.out(W), &self.values(sigma).value)
         }
     }
 
