@@ -188,17 +188,12 @@ pub(crate) fn build(
         })
         .collect();
     let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
+    let uses = super::mode::output_terms(&response, &conj);
+    let velocity = uses[V1] | uses[V2] | uses[W];
     let velocity_terms: Vec<usize> = (0..basis.len())
-        .filter(|&t| basis[t].1 == 0)
-        .filter(|&t| {
-            [V1, V2, W].iter().any(|&o| {
-                response
-                    .output(o)
-                    .any(|r| r[t] != ZERO || r[conj[t]] != ZERO)
-            })
-        })
+        .filter(|&t| basis[t].1 == 0 && velocity & (1 << t | 1 << conj[t]) != 0)
         .collect();
-    let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &response, &velocity_terms);
+    let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &uses, &velocity_terms);
     debug_assert!(basis.len() <= MAX_TERMS);
     let fastest = lambda
         .iter()
@@ -206,6 +201,7 @@ pub(crate) fn build(
         .fold(omega, f64::max)
         .max(params.n1);
     let scan = (0.5 / fastest).min(period / 16.0);
+    let half = super::mode::half_terms(&conj);
     Some(Mode {
         kind,
         nodes,
@@ -216,6 +212,7 @@ pub(crate) fn build(
         v1_terms,
         pairs,
         conj_node,
+        half,
         scan,
     })
 }

@@ -25,6 +25,10 @@ pub(crate) const SOURCES: usize = 6;
 /// A mode has at most seven exponents; only confluent ones have powers of σ beyond the first.
 pub(crate) const MAX_NODES: usize = 12;
 pub(crate) const MAX_TERMS: usize = 48;
+const _: () = assert!(
+    MAX_TERMS <= 64,
+    "output_terms keeps a mode's terms as the bits of a u64"
+);
 
 /// The coupling modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -58,6 +62,10 @@ pub(crate) struct Mode {
     pub(crate) pairs: Vec<(usize, usize, f64)>,
     /// For each node, the index of its complex conjugate.
     pub(crate) conj_node: Vec<usize>,
+    /// One term of each conjugate pair with weight 2, and each term that is its own conjugate
+    /// with weight 1: a real function's value Σ Re(cₜbₜ) is Σ w·Re(cₜbₜ) over these, with
+    /// about half the products (see [`half_terms`]).
+    pub(crate) half: Vec<(usize, f64)>,
     /// The longest step at which the switching function is sampled to bracket its roots.
     pub(crate) scan: f64,
 }
@@ -113,19 +121,46 @@ impl std::ops::IndexMut<(usize, usize)> for Response {
     }
 }
 
-/// Whether output `o` can have a coefficient on term `t`: some source's response has one
-/// there, or the harmonic source's has one on its conjugate (a piece adds the harmonic part's
-/// conjugate there).
-fn uses(response: &Response, conj: &[usize], o: usize, t: usize) -> bool {
-    response
-        .output(o)
+/// The terms of [`Mode::half`] from the index of each term's conjugate.
+///
+/// Why it holds to rounding: the response of a real output (or of one to a real source) has
+/// conjugate coefficients on conjugate terms, since the modes' arithmetic treats a number and
+/// its conjugate alike, and a piece adds the harmonic part's conjugate where it adds the part.
+pub(crate) fn half_terms(conj: &[usize]) -> Vec<(usize, f64)> {
+    conj.iter()
         .enumerate()
-        .any(|(slot, r)| r[t] != ZERO || (slot == HARM && r[conj[t]] != ZERO))
+        .filter(|&(t, &c)| t <= c)
+        .map(|(t, &c)| (t, if t == c { 1.0 } else { 2.0 }))
+        .collect()
+}
+
+/// For each velocity output, the terms it can have a coefficient on, as bits: those where some
+/// source's response has one, and the conjugates of those where the harmonic source's has
+/// one (a piece adds the harmonic part's conjugate there).
+/// Only the velocities' (v1, v2, w) are worked out: the integrals need no other.
+pub(crate) fn output_terms(response: &Response, conj: &[usize]) -> [u64; OUTPUTS] {
+    std::array::from_fn(|o| {
+        let mut bits = 0u64;
+        if ![V1, V2, W].contains(&o) {
+            return bits;
+        }
+        for (slot, r) in response.output(o).enumerate() {
+            for (t, c) in r.iter().enumerate() {
+                if *c != ZERO {
+                    bits |= 1 << t;
+                    if slot == HARM {
+                        bits |= 1 << conj[t];
+                    }
+                }
+            }
+        }
+        bits
+    })
 }
 
 /// The terms and pairs of terms the integrals of a mode's pieces need (the fields `v1_terms`
-/// and `pairs` of [`Mode`]), from the basis terms the velocities use (`velocity`, closed
-/// under conjugation).
+/// and `pairs` of [`Mode`]), from the terms each output uses ([`output_terms`]) and the
+/// basis terms the velocities use (`velocity`, closed under conjugation).
 ///
 /// A quadratic integral is Σ cₛcₜ∫bₛbₜ over pairs of terms, and real: the pair of the two
 /// conjugate terms contributes the conjugate of the pair's, so only one pair of each
@@ -135,14 +170,11 @@ fn uses(response: &Response, conj: &[usize], o: usize, t: usize) -> bool {
 pub(crate) fn quadratic_terms(
     kind: Kind,
     conj: &[usize],
-    response: &Response,
+    uses: &[u64; OUTPUTS],
     velocity: &[usize],
 ) -> (Vec<usize>, Vec<(usize, usize, f64)>) {
-    let v1_terms = velocity
-        .iter()
-        .copied()
-        .filter(|&t| uses(response, conj, V1, t))
-        .collect();
+    let has = |o: usize, t: usize| uses[o] & (1 << t) != 0;
+    let v1_terms = velocity.iter().copied().filter(|&t| has(V1, t)).collect();
     let outputs: &[usize] = if kind == Kind::Engaged {
         &[V1, V2, W]
     } else {
@@ -151,9 +183,7 @@ pub(crate) fn quadratic_terms(
     let mut pairs = Vec::new();
     for (i, &s) in velocity.iter().enumerate() {
         for &t in &velocity[i..] {
-            let shared = outputs
-                .iter()
-                .any(|&o| uses(response, conj, o, s) && uses(response, conj, o, t));
+            let shared = outputs.iter().any(|&o| has(o, s) && has(o, t));
             let (cs, ct) = (conj[s], conj[t]);
             let mirror = (cs.min(ct), cs.max(ct));
             let key = (s.min(t), s.max(t));

@@ -279,12 +279,10 @@ impl Builder {
                 }
             }
         }
+        let uses = super::mode::output_terms(&response, &conj);
+        let velocity = uses[V1] | uses[V2] | uses[W];
         let velocity_terms = (0..basis.len())
-            .filter(|&t| {
-                [V1, V2, W]
-                    .iter()
-                    .any(|&o| response.output(o).any(|r| r[t] != ZERO))
-            })
+            .filter(|&t| velocity & (1 << t) != 0)
             .flat_map(|t| [t, conj[t]])
             .fold(Vec::new(), |mut v, t| {
                 if !v.contains(&t) {
@@ -292,8 +290,7 @@ impl Builder {
                 }
                 v
             });
-        let (v1_terms, pairs) =
-            super::mode::quadratic_terms(kind, &conj, &response, &velocity_terms);
+        let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &uses, &velocity_terms);
         let conj_node: Vec<usize> = (0..self.nodes.len()).map(conj_node).collect();
         // Sample the switching function at most every half radian of its fastest oscillation,
         // and sixteen times a period of the load.
@@ -307,6 +304,7 @@ impl Builder {
                 what: "too many coinciding exponents",
             });
         }
+        let half = super::mode::half_terms(&conj);
         Ok(Mode {
             kind,
             nodes: self.nodes,
@@ -317,6 +315,7 @@ impl Builder {
             v1_terms,
             pairs,
             conj_node,
+            half,
             scan,
         })
     }

@@ -93,28 +93,30 @@ impl<'m> Piece<'m> {
         &self.coefficients[OUTPUTS * n..(OUTPUTS + 1) * n]
     }
 
-    /// The basis σᵏe^{νσ} at σ (its first `mode.basis.len()` terms).
+    /// The basis σᵏe^{νσ} at σ: its terms in `mode.half`, the only ones [`Piece::dot`]
+    /// reads (the others are left zero).
     pub(crate) fn basis_at(&self, sigma: f64) -> [C64; MAX_TERMS] {
         let exps = self.mode.exps(sigma);
         let mut b = [ZERO; MAX_TERMS];
-        for (bt, &(node, k)) in b.iter_mut().zip(&self.mode.basis) {
+        for &(t, _) in &self.mode.half {
+            let (node, k) = self.mode.basis[t];
             let p = match k {
                 0 => 1.0,
                 1 => sigma,
                 _ => sigma.powi(k as i32),
             };
-            *bt = exps[node] * p;
+            b[t] = exps[node] * p;
         }
         b
     }
 
-    /// Re Σ cₜ·bₜ over the mode's basis.
+    /// Re Σ cₜ·bₜ over the mode's basis, for coefficients of a real function (conjugate
+    /// terms with conjugate coefficients): over one term of each conjugate pair, twice.
     fn dot(&self, coefficients: &[C64], basis: &[C64; MAX_TERMS]) -> f64 {
-        let n = self.mode.basis.len();
-        coefficients[..n]
-            .iter()
-            .zip(&basis[..n])
-            .fold(0.0, |acc, (c, b)| acc + (c.re * b.re - c.im * b.im))
+        self.mode.half.iter().fold(0.0, |acc, &(t, w)| {
+            let (c, b) = (coefficients[t], basis[t]);
+            acc + w * (c.re * b.re - c.im * b.im)
+        })
     }
 
     /// (u1, u2, v1, v2) where the basis is `basis` (from [`Piece::basis_at`]).
@@ -130,11 +132,15 @@ impl<'m> Piece<'m> {
     fn switching_at(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> (f64, f64) {
         let (mut g, mut slope) = (0.0, 0.0);
         // A term c·σᵏe^{νσ} has the slope c·(ν·σᵏ + k·σᵏ⁻¹)e^{νσ}: with r = c·ν precomputed,
-        // its real parts are Re(c·e) and Re(r·e), two real products each.
-        for ((c, r), &(node, k)) in self.out(G).iter().zip(self.g_rate()).zip(&self.mode.basis) {
+        // its real parts are Re(c·e) and Re(r·e), two real products each; one term of each
+        // conjugate pair stands for both (see `Mode::half`).
+        let (out, rate) = (self.out(G), self.g_rate());
+        for &(t, w) in &self.mode.half {
+            let (c, r) = (out[t], rate[t]);
+            let (node, k) = self.mode.basis[t];
             let e = exps[node];
-            let ce = c.re * e.re - c.im * e.im;
-            let re = r.re * e.re - r.im * e.im;
+            let ce = w * (c.re * e.re - c.im * e.im);
+            let re = w * (r.re * e.re - r.im * e.im);
             match k {
                 0 => {
                     g += ce;
@@ -259,10 +265,13 @@ impl<'m> Piece<'m> {
         let (mut slope, mut curvature) = (0.0, 0.0);
         // A term c·σᵏe^{νσ} has the slope (r·σᵏ + k·c·σᵏ⁻¹)e^{νσ} with r = c·ν, and the
         // curvature (r·ν·σᵏ + 2k·r·σᵏ⁻¹ + k(k − 1)·c·σᵏ⁻²)e^{νσ}.
-        for ((c, r), &(node, k)) in self.out(G).iter().zip(self.g_rate()).zip(&self.mode.basis) {
+        let (out, rate) = (self.out(G), self.g_rate());
+        for &(t, w) in &self.mode.half {
+            let (c, r) = (out[t], rate[t]);
+            let (node, k) = self.mode.basis[t];
             let e = exps[node];
-            let rr = *r * self.mode.nodes.get(node);
-            let (ce, re, rre) = ((c * e).re, (r * e).re, (rr * e).re);
+            let rr = r * self.mode.nodes.get(node);
+            let (ce, re, rre) = (w * (c * e).re, w * (r * e).re, w * (rr * e).re);
             let kf = k as f64;
             let p = |j: i32| if j < 0 { 0.0 } else { sigma.powi(j) };
             let k = k as i32;
