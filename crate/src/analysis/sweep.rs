@@ -110,47 +110,74 @@ impl Sweep {
 }
 
 /// Continuation along a line of steady states: the next start extrapolated from the last
-/// orbits (by the parabola through the last three, the line through two, or the last one
-/// alone), so that a point costs the few Newton periods its own change needs rather than those
-/// from the initial conditions.
+/// orbits by a polynomial through the last few, so that a point costs the few Newton periods
+/// its own change needs rather than those from the initial conditions.
+///
+/// The polynomial's degree is chosen by how well each degree would have predicted the last
+/// orbit from those before it: a fine grid along a smooth line gains from a high degree (near
+/// a resonance the orbit turns quickly with ω, and a parabola misses it by a few per cent), a
+/// coarse one or a kink in the line does better with a low one.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Continuation {
     last: Vec<(f64, WarmStart)>,
+}
+
+/// The most orbits a continuation remembers: degrees up to four are tried.
+const REMEMBERED: usize = 6;
+
+/// The periodic part of a warm start, (u1, du1/dt, du2/dt); u2 does not matter.
+const PERIODIC: [usize; 3] = [0, 2, 3];
+
+/// The polynomial through `points` at `x` (the periodic part; the rest from the last point),
+/// or `None` where its weights are not finite.
+fn extrapolate(points: &[(f64, WarmStart)], x: f64) -> Option<WarmStart> {
+    let (_, last) = *points.last()?;
+    let weights: Vec<f64> = (0..points.len())
+        .map(|i| {
+            (0..points.len())
+                .filter(|&j| j != i)
+                .map(|j| (x - points[j].0) / (points[i].0 - points[j].0))
+                .product()
+        })
+        .collect();
+    if weights.iter().any(|w| !w.is_finite()) {
+        return None;
+    }
+    let mut out = last;
+    for c in PERIODIC {
+        out[c] = points
+            .iter()
+            .zip(&weights)
+            .map(|((_, s), w)| w * s[c])
+            .sum();
+    }
+    Some(out)
 }
 
 impl Continuation {
     /// The start for the point at `x` along the line, if any orbit is known.
     pub(crate) fn predict(&self, x: f64) -> Option<WarmStart> {
         let (&(x_last, last), known) = self.last.split_last()?;
-        // Lagrange weights of the known points at x; only nearby extrapolation is trusted.
-        let xs: Vec<f64> = self.last.iter().map(|(x, _)| *x).collect();
+        // Only nearby extrapolation is trusted.
         let spacing = (x_last - known.last().map_or(x_last, |k| k.0)).abs();
         let near = (x - x_last).abs() <= 2.0 * spacing;
         if known.is_empty() || !near {
             return Some(last);
         }
-        let weights: Vec<f64> = (0..xs.len())
-            .map(|i| {
-                (0..xs.len())
-                    .filter(|&j| j != i)
-                    .map(|j| (x - xs[j]) / (xs[i] - xs[j]))
-                    .product()
-            })
-            .collect();
-        if weights.iter().any(|w| !w.is_finite()) {
-            return Some(last);
-        }
-        // The periodic part (u1, du1/dt, du2/dt) extrapolated; u2 does not matter.
-        let mut out = last;
-        for c in [0, 2, 3] {
-            out[c] = self
-                .last
-                .iter()
-                .zip(&weights)
-                .map(|((_, s), w)| w * s[c])
-                .sum();
-        }
-        Some(out)
+        let n = self.last.len();
+        // Up to three orbits, the polynomial through all; with more, the degree that best
+        // predicted the last orbit from the ones before it.
+        let degree = if n <= 3 {
+            n - 1
+        } else {
+            let miss = |m: usize| -> f64 {
+                extrapolate(&known[known.len() - 1 - m..], x_last).map_or(f64::INFINITY, |p| {
+                    PERIODIC.iter().map(|&c| (p[c] - last[c]).abs()).sum()
+                })
+            };
+            (1..=n - 2).fold(1, |best, m| if miss(m) < miss(best) { m } else { best })
+        };
+        Some(extrapolate(&self.last[n - 1 - degree..], x).unwrap_or(last))
     }
 
     /// Records the converged orbit at `x`; a point that did not converge breaks the line.
@@ -159,7 +186,7 @@ impl Continuation {
             self.last.clear();
             return;
         }
-        if self.last.len() == 3 {
+        if self.last.len() == REMEMBERED {
             self.last.remove(0);
         }
         self.last.push((x, end));
