@@ -358,7 +358,12 @@ impl Integrator for Exact {
             extra_periods: 0,
             extra_steps: 0,
         };
-        if before.coupled != after.coupled {
+        // The clutch's map is kinked where the boundary state changes mode (its saltation
+        // matrices change with the mode sequence), so wait for a period that keeps the mode.
+        // The penalty field is continuous across its switches and its period map smooth
+        // enough for Newton there: a jump from the initial conditions, which often start in
+        // the other mode, saves a period.
+        if before.coupled != after.coupled && self.clutch() {
             return Jump::Skipped {
                 extra_periods: 0,
                 extra_steps: 0,
