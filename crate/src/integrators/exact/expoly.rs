@@ -96,8 +96,10 @@ pub(crate) struct Nodes {
 impl Nodes {
     /// An empty table for a mode integrated over times of about `scale`.
     pub(crate) fn new(scale: f64) -> Self {
+        // Room for a mode's every exponent at once: grown push by push, the table was a
+        // good part of the allocations a mode's construction makes for every ω.
         Self {
-            nu: Vec::new(),
+            nu: Vec::with_capacity(super::mode::MAX_NODES),
             scale,
         }
     }

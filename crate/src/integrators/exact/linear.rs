@@ -130,7 +130,8 @@ pub(crate) fn build(
     let n_iw = nodes.index(iw);
     nodes.index(-iw);
     let n_zero = nodes.index(ZERO);
-    let mut basis: Vec<(usize, usize)> = (0..nodes.len()).map(|n| (n, 0)).collect();
+    let mut basis: Vec<(usize, usize)> = Vec::with_capacity(nodes.len() + 1);
+    basis.extend((0..nodes.len()).map(|n| (n, 0)));
     basis.push((n_zero, 1));
     // Every exponent once with power 0 (in node order), then σ¹ at zero.
     let term = |node: usize, k: usize| if k == 0 { node } else { nodes.len() };

@@ -180,7 +180,7 @@ pub(crate) fn quadratic_terms(
     } else {
         &[V1, V2]
     };
-    let mut pairs = Vec::new();
+    let mut pairs = Vec::with_capacity(velocity.len() * (velocity.len() + 1) / 2);
     for (i, &s) in velocity.iter().enumerate() {
         for &t in &velocity[i..] {
             let shared = outputs.iter().any(|&o| has(o, s) && has(o, t));
