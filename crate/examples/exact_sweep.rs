@@ -1,6 +1,6 @@
 //! SWEEP-120 with the exact method, once, for instruction counts under callgrind:
 //! `cargo build --release --example exact_sweep`, then
-//! `valgrind --tool=callgrind target/release/examples/exact_sweep [warm] [repeats]`.
+//! `valgrind --tool=callgrind target/release/examples/exact_sweep [warm] [repeats] [dump]`.
 //! It prints the periods and switches the sweep took, so that a change in cost can be told
 //! from a change in work.
 
@@ -34,6 +34,12 @@ fn main() {
         periods += s.periods.iter().map(|&p| u64::from(p)).sum::<u64>();
         steps += s.steps;
         mean += s.mean_v2.iter().sum::<f64>();
+        if args.iter().any(|a| a == "dump") {
+            // Every point in full, to compare two builds' answers.
+            for i in 0..s.omega.len() {
+                println!("{:e} {:e} {:e} {:e}", s.omega[i], s.mean_v2[i], s.a_v[i], s.eta[i]);
+            }
+        }
     }
     println!(
         "{} steady states ({}): {periods} periods, {steps} evaluations, Σ mean v2 {mean:.17e}",
