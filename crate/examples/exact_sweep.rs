@@ -37,7 +37,10 @@ fn main() {
         if args.iter().any(|a| a == "dump") {
             // Every point in full, to compare two builds' answers.
             for i in 0..s.omega.len() {
-                println!("{:e} {:e} {:e} {:e}", s.omega[i], s.mean_v2[i], s.a_v[i], s.eta[i]);
+                println!(
+                    "{:e} {:e} {:e} {:e}",
+                    s.omega[i], s.mean_v2[i], s.a_v[i], s.eta[i]
+                );
             }
         }
     }
