@@ -203,14 +203,14 @@ impl<'m> Piece<'m> {
             };
             let (g_b, slope_b) = self.switching_at(b, &exps);
             if counts(g_b, armed) {
-                return Some(self.refine(a, b, g_a, g_b, work));
+                return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
             }
             if slope_a < 0.0 && slope_b > 0.0 {
                 // A minimum inside: where the slope vanishes, is the function negative?
                 let low = self.slope_root(a, b, work);
                 let g_low = self.switching(low).0;
                 if counts(g_low, armed || g_low.abs() > noise) {
-                    return Some(self.refine(a, low, g_a, g_low, work));
+                    return Some(self.refine(a, low, (g_a, slope_a), (g_low, 0.0), work));
                 }
             }
             armed |= g_b > noise;
@@ -220,15 +220,19 @@ impl<'m> Piece<'m> {
     }
 
     /// The root of the switching function in [a, b], where it is `g_a` ≥ 0 at a and `g_b` < 0
-    /// at b: from the secant's estimate, Newton's method kept inside the bracket (bisection
-    /// where it would leave it), until the step is at rounding. Returns a point on the
-    /// negative side where one is that close, else the root as found.
-    fn refine(&self, mut a: f64, mut b: f64, g_a: f64, g_b: f64, work: &mut u64) -> f64 {
-        let mut x = if g_a - g_b > 0.0 {
-            a + (b - a) * g_a / (g_a - g_b)
-        } else {
-            0.5 * (a + b)
-        };
+    /// at b (each given with its slope): from the estimate of the cubic through both values
+    /// and slopes, Newton's method kept inside the bracket (bisection where it would leave
+    /// it), until the step is at rounding. Returns a point on the negative side where one is
+    /// that close, else the root as found.
+    fn refine(
+        &self,
+        mut a: f64,
+        mut b: f64,
+        (g_a, slope_a): (f64, f64),
+        (g_b, slope_b): (f64, f64),
+        work: &mut u64,
+    ) -> f64 {
+        let mut x = hermite_root(a, b, (g_a, slope_a), (g_b, slope_b));
         if !(x > a && x < b) {
             x = 0.5 * (a + b);
         }
@@ -381,6 +385,38 @@ impl<'m> Piece<'m> {
         }
         j
     }
+}
+
+/// Where the cubic with values `g_a`, `g_b` and slopes `slope_a`, `slope_b` at a and b
+/// crosses zero, starting from the secant's estimate (a few Newton steps on the cubic, kept in
+/// [a, b]); the secant's estimate where the cubic's steps leave the interval.
+///
+/// Why: the scan has both slopes at hand, and the cubic's root is some h⁴ from the true one
+/// where the secant's is h², so the Newton steps on the motion itself, each a set of
+/// exponentials, start two steps nearer and take two fewer.
+fn hermite_root(a: f64, b: f64, (g_a, slope_a): (f64, f64), (g_b, slope_b): (f64, f64)) -> f64 {
+    let h = b - a;
+    let secant = if g_a - g_b > 0.0 {
+        g_a / (g_a - g_b)
+    } else {
+        0.5
+    };
+    // The cubic in θ = (σ − a)/h ∈ [0, 1]: c₀ + c₁θ + c₂θ² + c₃θ³.
+    let (d_a, d_b) = (slope_a * h, slope_b * h);
+    let (c0, c1) = (g_a, d_a);
+    let c2 = 3.0 * (g_b - g_a) - 2.0 * d_a - d_b;
+    let c3 = 2.0 * (g_a - g_b) + d_a + d_b;
+    let mut theta = secant;
+    for _ in 0..4 {
+        let value = ((c3 * theta + c2) * theta + c1) * theta + c0;
+        let slope = (3.0 * c3 * theta + 2.0 * c2) * theta + c1;
+        let next = theta - value / slope;
+        if !(next > 0.0 && next < 1.0) {
+            return a + h * secant;
+        }
+        theta = next;
+    }
+    a + h * theta
 }
 
 /// ∫₀^τ σᵏ·e^{zσ} dσ, given e^{zτ}: the closed form for k = 0, the upward recursion
