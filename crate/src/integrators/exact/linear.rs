@@ -191,9 +191,10 @@ pub(crate) fn build(
     let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
     let uses = super::mode::output_terms(&response, &conj);
     let velocity = uses[V1] | uses[V2] | uses[W];
-    let velocity_terms: Vec<usize> = (0..basis.len())
-        .filter(|&t| basis[t].1 == 0 && velocity & (1 << t | 1 << conj[t]) != 0)
-        .collect();
+    let mut velocity_terms = Vec::with_capacity(basis.len());
+    velocity_terms.extend(
+        (0..basis.len()).filter(|&t| basis[t].1 == 0 && velocity & (1 << t | 1 << conj[t]) != 0),
+    );
     let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &uses, &velocity_terms);
     debug_assert!(basis.len() <= MAX_TERMS);
     let fastest = lambda

@@ -127,11 +127,14 @@ impl std::ops::IndexMut<(usize, usize)> for Response {
 /// conjugate coefficients on conjugate terms, since the modes' arithmetic treats a number and
 /// its conjugate alike, and a piece adds the harmonic part's conjugate where it adds the part.
 pub(crate) fn half_terms(conj: &[usize]) -> Vec<(usize, f64)> {
-    conj.iter()
-        .enumerate()
-        .filter(|&(t, &c)| t <= c)
-        .map(|(t, &c)| (t, if t == c { 1.0 } else { 2.0 }))
-        .collect()
+    // Allocated at its largest: a filtered collect starts small and grows.
+    let mut half = Vec::with_capacity(conj.len());
+    for (t, &c) in conj.iter().enumerate() {
+        if t <= c {
+            half.push((t, if t == c { 1.0 } else { 2.0 }));
+        }
+    }
+    half
 }
 
 /// For each velocity output, the terms it can have a coefficient on, as bits: those where some
@@ -174,7 +177,8 @@ pub(crate) fn quadratic_terms(
     velocity: &[usize],
 ) -> (Vec<usize>, Vec<(usize, usize, f64)>) {
     let has = |o: usize, t: usize| uses[o] & (1 << t) != 0;
-    let v1_terms = velocity.iter().copied().filter(|&t| has(V1, t)).collect();
+    let mut v1_terms = Vec::with_capacity(velocity.len());
+    v1_terms.extend(velocity.iter().copied().filter(|&t| has(V1, t)));
     let outputs: &[usize] = if kind == Kind::Engaged {
         &[V1, V2, W]
     } else {
