@@ -130,7 +130,8 @@ pub(crate) fn build(
     let n_iw = nodes.index(iw);
     nodes.index(-iw);
     let n_zero = nodes.index(ZERO);
-    let mut basis: Vec<(usize, usize)> = (0..nodes.len()).map(|n| (n, 0)).collect();
+    let mut basis: Vec<(usize, usize)> = Vec::with_capacity(nodes.len() + 1);
+    basis.extend((0..nodes.len()).map(|n| (n, 0)));
     basis.push((n_zero, 1));
     // Every exponent once with power 0 (in node order), then σ¹ at zero.
     let term = |node: usize, k: usize| if k == 0 { node } else { nodes.len() };
@@ -188,16 +189,13 @@ pub(crate) fn build(
         })
         .collect();
     let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
-    let velocity_terms: Vec<usize> = (0..basis.len())
-        .filter(|&t| basis[t].1 == 0)
-        .filter(|&t| {
-            [V1, V2, W].iter().any(|&o| {
-                response
-                    .output(o)
-                    .any(|r| r[t] != ZERO || r[conj[t]] != ZERO)
-            })
-        })
-        .collect();
+    let uses = super::mode::output_terms(&response, &conj);
+    let velocity = uses[V1] | uses[V2] | uses[W];
+    let mut velocity_terms = Vec::with_capacity(basis.len());
+    velocity_terms.extend(
+        (0..basis.len()).filter(|&t| basis[t].1 == 0 && velocity & (1 << t | 1 << conj[t]) != 0),
+    );
+    let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &uses, &velocity_terms);
     debug_assert!(basis.len() <= MAX_TERMS);
     let fastest = lambda
         .iter()
@@ -205,6 +203,7 @@ pub(crate) fn build(
         .fold(omega, f64::max)
         .max(params.n1);
     let scan = (0.5 / fastest).min(period / 16.0);
+    let half = super::mode::half_terms(&conj);
     Some(Mode {
         kind,
         nodes,
@@ -212,8 +211,10 @@ pub(crate) fn build(
         conj,
         response,
         coordinates,
-        velocity_terms,
+        v1_terms,
+        pairs,
         conj_node,
+        half,
         scan,
     })
 }

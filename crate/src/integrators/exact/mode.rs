@@ -4,6 +4,8 @@
 
 use super::expoly::{Nodes, C64};
 
+const ZERO: C64 = C64::new(0.0, 0.0);
+
 /// Output indices.
 pub(crate) const U1: usize = 0;
 pub(crate) const U2: usize = 1;
@@ -23,6 +25,10 @@ pub(crate) const SOURCES: usize = 6;
 /// A mode has at most seven exponents; only confluent ones have powers of σ beyond the first.
 pub(crate) const MAX_NODES: usize = 12;
 pub(crate) const MAX_TERMS: usize = 48;
+const _: () = assert!(
+    MAX_TERMS <= 64,
+    "output_terms keeps a mode's terms as the bits of a u64"
+);
 
 /// The coupling modes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,11 +55,17 @@ pub(crate) struct Mode {
     /// How the coordinates follow from a state: coordinate j = row·(u1, u2, v1, v2) +
     /// Re(Z·harmonic) + constant.
     pub(crate) coordinates: [([f64; 4], C64, f64); 4],
-    /// The basis terms the velocities (v1, v2, w) use, the only ones the quadratic integrals
-    /// need.
-    pub(crate) velocity_terms: Vec<usize>,
+    /// The basis terms v1 uses, for ∫v1·sin ωt.
+    pub(crate) v1_terms: Vec<usize>,
+    /// The pairs of basis terms (s, t) whose products the quadratic integrals (∫v1², ∫v2², ∫w²)
+    /// need, each with its weight (see [`quadratic_pairs`]).
+    pub(crate) pairs: Vec<(usize, usize, f64)>,
     /// For each node, the index of its complex conjugate.
     pub(crate) conj_node: Vec<usize>,
+    /// One term of each conjugate pair with weight 2, and each term that is its own conjugate
+    /// with weight 1: a real function's value Σ Re(cₜbₜ) is Σ w·Re(cₜbₜ) over these, with
+    /// about half the products (see [`half_terms`]).
+    pub(crate) half: Vec<(usize, f64)>,
     /// The longest step at which the switching function is sampled to bracket its roots.
     pub(crate) scan: f64,
 }
@@ -107,6 +119,87 @@ impl std::ops::IndexMut<(usize, usize)> for Response {
         let at = (o * SOURCES + s) * self.terms;
         &mut self.data[at..at + self.terms]
     }
+}
+
+/// The terms of [`Mode::half`] from the index of each term's conjugate.
+///
+/// Why it holds to rounding: the response of a real output (or of one to a real source) has
+/// conjugate coefficients on conjugate terms, since the modes' arithmetic treats a number and
+/// its conjugate alike, and a piece adds the harmonic part's conjugate where it adds the part.
+pub(crate) fn half_terms(conj: &[usize]) -> Vec<(usize, f64)> {
+    // Allocated at its largest: a filtered collect starts small and grows.
+    let mut half = Vec::with_capacity(conj.len());
+    for (t, &c) in conj.iter().enumerate() {
+        if t <= c {
+            half.push((t, if t == c { 1.0 } else { 2.0 }));
+        }
+    }
+    half
+}
+
+/// For each velocity output, the terms it can have a coefficient on, as bits: those where some
+/// source's response has one, and the conjugates of those where the harmonic source's has
+/// one (a piece adds the harmonic part's conjugate there).
+/// Only the velocities' (v1, v2, w) are worked out: the integrals need no other.
+pub(crate) fn output_terms(response: &Response, conj: &[usize]) -> [u64; OUTPUTS] {
+    std::array::from_fn(|o| {
+        let mut bits = 0u64;
+        if ![V1, V2, W].contains(&o) {
+            return bits;
+        }
+        for (slot, r) in response.output(o).enumerate() {
+            for (t, c) in r.iter().enumerate() {
+                if *c != ZERO {
+                    bits |= 1 << t;
+                    if slot == HARM {
+                        bits |= 1 << conj[t];
+                    }
+                }
+            }
+        }
+        bits
+    })
+}
+
+/// The terms and pairs of terms the integrals of a mode's pieces need (the fields `v1_terms`
+/// and `pairs` of [`Mode`]), from the terms each output uses ([`output_terms`]) and the
+/// basis terms the velocities use (`velocity`, closed under conjugation).
+///
+/// A quadratic integral is Σ cₛcₜ∫bₛbₜ over pairs of terms, and real: the pair of the two
+/// conjugate terms contributes the conjugate of the pair's, so only one pair of each
+/// conjugate couple is kept, with weight 2 (1 for a pair that is its own conjugate), times 2
+/// for s ≠ t (the sum runs over s ≤ t). Pairs whose product no velocity output has are left
+/// out: in the free mode, mass 1's terms never meet mass 2's.
+pub(crate) fn quadratic_terms(
+    kind: Kind,
+    conj: &[usize],
+    uses: &[u64; OUTPUTS],
+    velocity: &[usize],
+) -> (Vec<usize>, Vec<(usize, usize, f64)>) {
+    let has = |o: usize, t: usize| uses[o] & (1 << t) != 0;
+    let mut v1_terms = Vec::with_capacity(velocity.len());
+    v1_terms.extend(velocity.iter().copied().filter(|&t| has(V1, t)));
+    let outputs: &[usize] = if kind == Kind::Engaged {
+        &[V1, V2, W]
+    } else {
+        &[V1, V2]
+    };
+    let mut pairs = Vec::with_capacity(velocity.len() * (velocity.len() + 1) / 2);
+    for (i, &s) in velocity.iter().enumerate() {
+        for &t in &velocity[i..] {
+            let shared = outputs.iter().any(|&o| has(o, s) && has(o, t));
+            let (cs, ct) = (conj[s], conj[t]);
+            let mirror = (cs.min(ct), cs.max(ct));
+            let key = (s.min(t), s.max(t));
+            if !shared || mirror < key {
+                continue;
+            }
+            let orbit = if mirror == key { 1.0 } else { 2.0 };
+            let weight = if s == t { 1.0 } else { 2.0 };
+            pairs.push((s, t, orbit * weight));
+        }
+    }
+    (v1_terms, pairs)
 }
 
 impl Mode {
