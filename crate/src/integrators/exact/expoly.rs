@@ -94,12 +94,12 @@ pub(crate) struct Nodes {
 }
 
 impl Nodes {
-    /// An empty table for a mode integrated over times of about `scale`.
-    pub(crate) fn new(scale: f64) -> Self {
-        // Room for a mode's every exponent at once: grown push by push, the table was a
-        // good part of the allocations a mode's construction makes for every ω.
+    /// An empty table for a mode integrated over times of about `scale`, with room for
+    /// `room` exponents: a mode's every exponent at once, since a table grown push by push was
+    /// a good part of the allocations a mode's construction makes for every ω.
+    pub(crate) fn new(scale: f64, room: usize) -> Self {
         Self {
-            nu: Vec::with_capacity(super::mode::MAX_NODES),
+            nu: Vec::with_capacity(room),
             scale,
         }
     }
@@ -361,7 +361,7 @@ mod tests {
 
     #[test]
     fn separated_nodes_give_the_textbook_value() {
-        let mut nodes = Nodes::new(6.0);
+        let mut nodes = Nodes::new(6.0, 8);
         let ids: Vec<usize> = [c(-0.05, 1.0), c(-0.05, -1.0), c(0.0, 3.0), c(-2.0, 0.0)]
             .into_iter()
             .map(|v| nodes.index(v))
@@ -382,7 +382,7 @@ mod tests {
     #[test]
     fn confluent_and_nearly_confluent_nodes_stay_exact() {
         for gap in [0.0, 1e-12, 1e-8, 1e-5, 2e-4, 3e-3, 0.1] {
-            let mut nodes = Nodes::new(6.0);
+            let mut nodes = Nodes::new(6.0, 8);
             let a = nodes.index(c(-0.3, 0.7));
             let b = nodes.index(c(-0.3 + gap, 0.7));
             let p = dd(&nodes, &[a, b]);
@@ -408,7 +408,7 @@ mod tests {
     #[test]
     fn a_double_zero_integrated_twice_is_a_parabola() {
         // e[0, 0, 0](σ) = σ²/2: a constant load on a free, frictionless mass, integrated twice.
-        let mut nodes = Nodes::new(10.0);
+        let mut nodes = Nodes::new(10.0, 8);
         let z = nodes.index(c(0.0, 0.0));
         let p = dd(&nodes, &[z, z, z]);
         let at = At::new(&nodes, 3.0);
@@ -428,7 +428,7 @@ mod tests {
 
     #[test]
     fn the_derivative_of_a_divided_difference_is_its_own_recurrence() {
-        let mut nodes = Nodes::new(6.0);
+        let mut nodes = Nodes::new(6.0, 8);
         let a = nodes.index(c(-0.2, 1.3));
         let b = nodes.index(c(-0.2, 1.3 + 1e-6));
         let z = nodes.index(c(0.0, 0.0));

@@ -8,7 +8,9 @@
 use nalgebra::{Matrix2, Matrix3};
 
 use super::expoly::{Nodes, C64};
-use super::mode::{Kind, Mode, Response, CONST, HARM, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W};
+use super::mode::{
+    Kind, Mode, Response, CONST, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W,
+};
 use crate::model::params::Params;
 
 /// Exponents closer than this (times the period) take the robust way.
@@ -122,7 +124,7 @@ pub(crate) fn build(
     let gh = modal(&lin.harmonic);
     let g0 = modal(&lin.constant.map(|c| C64::new(c, 0.0)));
 
-    let mut nodes = Nodes::new(period);
+    let mut nodes = Nodes::new(period, MAX_NODES);
     let mut lam = [0usize; 3];
     for (l, &x) in lam.iter_mut().zip(lambda) {
         *l = nodes.index(x);

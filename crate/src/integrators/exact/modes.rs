@@ -174,7 +174,7 @@ struct Builder {
 impl Builder {
     fn new(omega: f64) -> Self {
         let period = 2.0 * std::f64::consts::PI / omega;
-        let mut nodes = Nodes::new(period);
+        let mut nodes = Nodes::new(period, MAX_NODES);
         let zero = nodes.index(re(0.0));
         let omega_node = nodes.index(C64::new(0.0, omega));
         nodes.index(C64::new(0.0, -omega));
