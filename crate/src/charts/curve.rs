@@ -83,7 +83,7 @@ impl Kind {
             (Units::Si, Self::MeanV2) => "v̄₂ — mean speed of the driven body (m/s)",
             (Units::Si, Self::An) => "P — useful power m₁·A_n·f (W; < 0 against a load)",
             (Units::Si, Self::Av) => "P_in — input power m₁·A_v·f (W)",
-            (Units::Si, Self::Eta) => self.title(),
+            (Units::Si, Self::Eta) => "η = P / P_in — efficiency, the paper's A_n / A_v (eq. 12)",
         }
     }
 
