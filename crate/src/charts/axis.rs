@@ -44,7 +44,35 @@ impl Ranged for Axis {
     fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
         match self {
             Self::Linear(a) => a.key_points(hint),
-            Self::Log(a) => a.key_points(hint),
+            Self::Log(a) => {
+                let most = hint.max_num_points();
+                let decades = a.key_points(hint);
+                if decades.len() >= 3 {
+                    return decades;
+                }
+                // Over a decade or two plotters labels only the powers of ten (5–200 Hz: 10
+                // and 100); 1-2-5 in each decade, or 1-3 where they would crowd, read better.
+                let r = a.range();
+                let (lo, hi) = (r.start.min(r.end), r.start.max(r.end));
+                for steps in [&[1.0, 2.0, 5.0][..], &[1.0, 3.0][..]] {
+                    let mut out = Vec::new();
+                    let mut e = lo.log10().floor() as i32;
+                    while 10f64.powi(e) <= hi {
+                        let decade = 10f64.powi(e);
+                        out.extend(
+                            steps
+                                .iter()
+                                .map(|m| m * decade)
+                                .filter(|v| (lo..=hi).contains(v)),
+                        );
+                        e += 1;
+                    }
+                    if out.len() > decades.len() && out.len() <= most {
+                        return out;
+                    }
+                }
+                decades
+            }
         }
     }
 
