@@ -117,13 +117,15 @@ impl DriveAxis {
     }
 
     /// The paper parameter's value for this quantity's `value`, for a drive of vibrating mass
-    /// `m1` (kg); k must be ≥ 0 (the caller has checked it).
-    fn to_paper_value(self, value: f64, m1: f64) -> f64 {
-        match self {
-            DriveAxis::Freq => 2.0 * std::f64::consts::PI * value,
-            DriveAxis::K => (value / m1).sqrt(),
-            _ => value / m1,
+    /// `m1` (kg), by the drive's one conversion (`model::units`); the value is checked already.
+    fn to_paper_value(self, value: f64, m1: f64) -> Result<f64, Error> {
+        if self == DriveAxis::Freq {
+            return omega_of(value);
         }
+        let p = self
+            .drive_with(&Params::default(), m1, value)
+            .per_unit_mass();
+        Ok(self.paper().get(&p, 0.0))
     }
 
     /// This quantity's value at the paper's parameters `params` and ω, for a drive of
@@ -145,9 +147,18 @@ impl DriveAxis {
     /// Checks `value` of this quantity as a drive's own fields are checked, for the message
     /// in SI ("m2 must be > 0 kg, got 0", "f must be > 0 Hz, got -5").
     fn check(self, value: f64, params: &Params, m1: f64) -> Result<(), Error> {
+        match self {
+            DriveAxis::Freq => omega_of(value).map(|_| ()),
+            _ => self.drive_with(params, m1, value).validate(),
+        }
+    }
+
+    /// The drive of vibrating mass `m1` (kg) and paper parameters `params` with this quantity
+    /// set to `value` (f is no part of a drive: it leaves the drive as it is).
+    fn drive_with(self, params: &Params, m1: f64, value: f64) -> Drive {
         let mut d = Drive::from_params(params, m1);
         match self {
-            DriveAxis::Freq => return omega_of(value).map(|_| ()),
+            DriveAxis::Freq => {}
             DriveAxis::M2 => d.m2 = value,
             DriveAxis::C1 => d.c1 = value,
             DriveAxis::C2 => d.c2 = value,
@@ -157,7 +168,7 @@ impl DriveAxis {
             DriveAxis::F2 => d.f2 = value,
             DriveAxis::Clambda => d.c_lambda = value,
         }
-        d.validate()
+        d
     }
 }
 
@@ -194,17 +205,24 @@ impl DriveMapAxis {
         self.as_grid().values()
     }
 
-    /// The paper's axis of the same grid for a drive of vibrating mass `m1` (kg), after the
-    /// checks of the range in SI; `which` names the axis in messages ("x", "y").
-    fn to_paper(self, m1: f64, which: &'static str) -> Result<MapAxis, Error> {
+    /// Checks the range as a grid: a paper axis' checks, and a k axis logarithmic; `which`
+    /// names the axis in messages ("x", "y").
+    fn check_range(&self, which: &'static str) -> Result<(), Error> {
         self.as_grid().validate(which)?;
         if self.axis == DriveAxis::K && !self.log && self.points > 1 {
             return Err(Error::LinearStiffnessAxis { axis: which });
         }
+        Ok(())
+    }
+
+    /// The paper's axis of the same grid for a drive of vibrating mass `m1` (kg), after the
+    /// checks of the range; the ends must have been checked as the drive's values.
+    fn to_paper(self, m1: f64, which: &'static str) -> Result<MapAxis, Error> {
+        self.check_range(which)?;
         Ok(MapAxis {
             axis: self.axis.paper(),
-            min: self.axis.to_paper_value(self.min, m1),
-            max: self.axis.to_paper_value(self.max, m1),
+            min: self.axis.to_paper_value(self.min, m1)?,
+            max: self.axis.to_paper_value(self.max, m1)?,
             points: self.points,
             log: self.log,
         })
@@ -214,10 +232,10 @@ impl DriveMapAxis {
     /// what a switch of unit systems shows of a map (n₁'s axis becomes k's, logarithmic).
     pub fn of_paper(a: &MapAxis, m1: f64) -> Self {
         let axis = DriveAxis::of_paper(a.axis);
-        let si = |v: f64| match axis {
-            DriveAxis::Freq => freq_of(v),
-            DriveAxis::K => v * v * m1,
-            _ => v * m1,
+        // By the drive's one conversion: the paper's value set, the drive's quantity read.
+        let si = |v: f64| {
+            let (p, w) = a.axis.apply(&Params::default(), 1.0, v);
+            axis.value(&p, w, m1)
         };
         Self {
             axis,
@@ -306,8 +324,8 @@ impl DriveMapSpec {
     /// The SI values along both axes, after the checks of their ranges (a grid, not a drive:
     /// what a range needs to have values at all).
     pub fn values(&self) -> Result<(Vec<f64>, Vec<f64>), Error> {
-        self.x.to_paper(1.0, "x")?;
-        self.y.to_paper(1.0, "y")?;
+        self.x.check_range("x")?;
+        self.y.check_range("y")?;
         Ok((self.x.values(), self.y.values()))
     }
 

@@ -90,8 +90,14 @@ impl Drive {
     /// The paper's parameters of this drive, after [`validate`](Self::validate).
     pub fn params(&self) -> Result<Params, Error> {
         self.validate()?;
+        Ok(self.per_unit_mass())
+    }
+
+    /// The paper's parameters of this drive as they are, unchecked (for a value already checked
+    /// on its own, as a map's axis is).
+    pub(crate) fn per_unit_mass(&self) -> Params {
         let m1 = self.m1;
-        Ok(Params {
+        Params {
             mu: self.m2 / m1,
             h1: self.c1 / m1,
             h2: self.c2 / m1,
@@ -100,7 +106,7 @@ impl Drive {
             f2: self.f2 / m1,
             lambda: self.c_lambda / m1,
             initial: self.initial,
-        })
+        }
     }
 
     /// The drive of vibrating mass `m1` whose per-unit-mass parameters are `p`.
