@@ -57,8 +57,11 @@ impl Ranged for Axis {
                 for steps in [&[1.0, 2.0, 5.0][..], &[1.0, 3.0][..]] {
                     let mut out = Vec::new();
                     let mut e = lo.log10().floor() as i32;
-                    while 10f64.powi(e) <= hi {
+                    loop {
                         let decade = 10f64.powi(e);
+                        if decade > hi {
+                            break;
+                        }
                         out.extend(
                             steps
                                 .iter()

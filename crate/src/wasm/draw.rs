@@ -351,13 +351,7 @@ fn draw_map_chart(
         _ => "largest",
     };
     // The parameters by their symbols, as the axis captions name them ("ω — …").
-    let sym = |g: &MapGrid| {
-        g.caption
-            .split(" — ")
-            .next()
-            .unwrap_or(g.caption)
-            .to_string()
-    };
+    let sym = |g: &MapGrid| g.caption.split(" — ").next().unwrap_or(g.caption);
     let (sx, sy) = (sym(&x), sym(&y));
     // The value's symbol without its unit, in the words; the colour bar keeps the unit.
     let short = symbol.split(" (").next().unwrap_or(symbol);

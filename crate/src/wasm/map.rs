@@ -4,25 +4,26 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::convert::to_js;
-use super::convert::{js_error, js_message, read_params, read_settings};
+use super::convert::{js_error, js_message, read_params, read_settings, to_js};
 use crate::{map_row, DriveMapSpec, Input, MapSpec};
 
 /// The fields of each map cell, in the order of [`map_packed`]'s blocks.
 pub const MAP_BLOCKS: usize = 7;
 
+/// A map's grid as loosely typed input, from a JavaScript object.
+fn map_input(spec: JsValue) -> Result<Input, JsValue> {
+    serde_wasm_bindgen::from_value(spec)
+        .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))
+}
+
 /// A map's grid from a JavaScript object, read strictly.
 pub(super) fn read_spec(spec: JsValue) -> Result<MapSpec, JsValue> {
-    let input: Input = serde_wasm_bindgen::from_value(spec)
-        .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))?;
-    MapSpec::from_input(&input).map_err(js_error)
+    MapSpec::from_input(&map_input(spec)?).map_err(js_error)
 }
 
 /// A real drive's map grid (SI axes) from a JavaScript object, read strictly.
 pub(super) fn read_drive_spec(spec: JsValue) -> Result<DriveMapSpec, JsValue> {
-    let input: Input = serde_wasm_bindgen::from_value(spec)
-        .map_err(|e| js_message(&format!("the map must be a plain object: {e}")))?;
-    DriveMapSpec::from_input(&input).map_err(js_error)
+    DriveMapSpec::from_input(&map_input(spec)?).map_err(js_error)
 }
 
 /// Rows `row_from..row_to` of the map `spec` (`{ x: { axis, min, max, points, log }, y: {…} }`,
