@@ -12,7 +12,9 @@ use plotters::prelude::*;
 use plotters_backend::{BackendCoord, DrawingErrorKind};
 
 use super::colormap::Scale;
-use super::{draw_note, failed, fitting, tick_in, Area, Axis, ChartError, Theme, INK, TARGET};
+use super::{
+    draw_note, failed, fitting, note_size, tick_in, Area, Axis, ChartError, Theme, INK, TARGET,
+};
 
 /// Everything a map shows.
 #[derive(Debug, Clone)]
@@ -371,16 +373,10 @@ pub fn draw<DB: DrawingBackend>(
             _ => vec![words.clone()],
         };
         // The note goes to the bottom corner when the diamond would be under it at the top.
-        let mut note_w = 0;
-        let mut line_h = 0;
-        for line in &lines {
-            let (w, h) = root.estimate_text_size(line, &font).map_err(failed)?;
-            (note_w, line_h) = (note_w.max(w as i32), line_h.max(h as i32));
-        }
         let pad = px(4.0);
-        let note_h = line_h * lines.len() as i32 + 2 * pad;
+        let ((note_w, note_h), _) = note_size(root, &font, &lines, pad)?;
         let top = place.top + px(6.0);
-        let covered = cx - r <= place.left + px(6.0) + note_w + 2 * pad && cy - r <= top + note_h;
+        let covered = cx - r <= place.left + px(6.0) + note_w && cy - r <= top + note_h;
         let y = if covered {
             place.bottom - px(6.0) - note_h
         } else {

@@ -129,6 +129,24 @@ pub fn draw_legend<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The size of the box [`draw_note`] draws `lines` on, and the height of one line, in pixels.
+pub fn note_size<DB: DrawingBackend>(
+    area: &Area<DB>,
+    font: &TextStyle,
+    lines: &[String],
+    pad: i32,
+) -> Result<((i32, i32), i32), ChartError> {
+    // Measured by the backend (the canvas, or the SVG's width table), in the font the lines
+    // are drawn in.
+    let (mut w, mut line_h) = (0, 0);
+    for line in lines {
+        let (lw, lh) = area.estimate_text_size(line, font).map_err(failed)?;
+        (w, line_h) = (w.max(lw as i32), line_h.max(lh as i32));
+    }
+    let size = (w + 2 * pad, line_h * lines.len() as i32 + 2 * pad);
+    Ok((size, line_h))
+}
+
 /// Draws `lines` of text with their top left at `(x, y)` of `area`, on a translucent white box
 /// `pad` pixels larger, so that a marker line or a curve beneath does not strike through them.
 pub fn draw_note<DB: DrawingBackend>(
@@ -138,18 +156,8 @@ pub fn draw_note<DB: DrawingBackend>(
     lines: &[String],
     pad: i32,
 ) -> Result<(), ChartError> {
-    // Measured by the backend (the canvas, or the SVG's width table), in the font the lines
-    // are drawn in.
-    let mut sizes = Vec::with_capacity(lines.len());
-    for line in lines {
-        sizes.push(area.estimate_text_size(line, font).map_err(failed)?);
-    }
-    let w = sizes.iter().map(|s| s.0).max().unwrap_or(0) as i32;
-    let line_h = sizes.iter().map(|s| s.1).max().unwrap_or(0) as i32;
-    let corners = [
-        (x, y),
-        (x + w + 2 * pad, y + line_h * lines.len() as i32 + 2 * pad),
-    ];
+    let ((w, h), line_h) = note_size(area, font, lines, pad)?;
+    let corners = [(x, y), (x + w, y + h)];
     area.draw(&Rectangle::new(corners, WHITE.mix(0.8).filled()))
         .map_err(failed)?;
     for (i, line) in lines.iter().enumerate() {
