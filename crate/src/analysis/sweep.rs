@@ -175,7 +175,15 @@ impl Continuation {
                     PERIODIC.iter().map(|&c| (p[c] - last[c]).abs()).sum()
                 })
             };
-            (1..=n - 2).fold(1, |best, m| if miss(m) < miss(best) { m } else { best })
+            // Each degree's miss once (the fold compares the best so far again and again).
+            let misses: Vec<f64> = (1..=n - 2).map(miss).collect();
+            (1..=n - 2).fold(1, |best, m| {
+                if misses[m - 1] < misses[best - 1] {
+                    m
+                } else {
+                    best
+                }
+            })
         };
         Some(extrapolate(&self.last[n - 1 - degree..], x).unwrap_or(last))
     }
