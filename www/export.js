@@ -47,20 +47,30 @@ export function historyCsv(series, overlay, { header = [], overlayName = 'clutch
 }
 
 /**
+ * Curves as CSV text, one row per point and run: the run's model and method first, then
+ * `columnsOf(result)`'s columns, each [name, (i) => text].
+ */
+function runsCsv(curves, runs, columnsOf, header) {
+  const results = [[runs[0], curves.primary]];
+  if (curves.overlay) results.push([runs[1], curves.overlay]);
+  const lines = header.map((h) => `# ${h}`);
+  results.forEach(([run, r], n) => {
+    const columns = columnsOf(r);
+    if (n === 0) lines.push(['model', 'method', ...columns.map(([name]) => name)].join(','));
+    for (let i = 0; i < r.omega.length; i++) lines.push([run.model, run.method, ...columns.map(([, text]) => text(i))].join(','));
+  });
+  return lines.join('\n') + '\n';
+}
+
+/** A result's fields `fields` as CSV columns, at full precision. */
+const fieldColumns = (r, fields) => fields.map((f) => [f, (i) => String(r[f][i])]);
+
+/**
  * The curves as CSV text, one row per ω and run: its model (penalty, clutch) and method
  * (newmark, exact) in columns of their own, words without commas, so any CSV reader splits them.
  */
 export function sweepCsv(curves, runs, { header = [] } = {}) {
-  const lines = header.map((h) => `# ${h}`);
-  lines.push(['model', 'method', ...FIELDS].join(','));
-  const results = [[runs[0], curves.primary]];
-  if (curves.overlay) results.push([runs[1], curves.overlay]);
-  for (const [run, r] of results) {
-    for (let i = 0; i < r.omega.length; i++) {
-      lines.push([run.model, run.method, ...FIELDS.map((f) => String(r[f][i]))].join(','));
-    }
-  }
-  return lines.join('\n') + '\n';
+  return runsCsv(curves, runs, (r) => fieldColumns(r, FIELDS), header);
 }
 
 /**
@@ -70,15 +80,25 @@ export function sweepCsv(curves, runs, { header = [] } = {}) {
  * steady state's bookkeeping.
  */
 export function sweepSiCsv(curves, runs, m1, conv, { header = [] } = {}) {
+  const columnsOf = (r) => [...fieldColumns(performanceOf(curves.omegas, r, m1, conv), PERFORMANCE_FIELDS), ...fieldColumns(r, ['energy_residual', 'periods', 'converged'])];
+  return runsCsv(curves, runs, columnsOf, header);
+}
+
+/** A map cell's field `f` as CSV text: `converged` as true/false, the rest at full precision. */
+export const cellText = (values, f) => (k) => (f === 'converged' ? String(values.converged[k] === 1) : String(values[f][k]));
+
+/**
+ * A map as CSV text over the grid `grid` ({ spec, x, y }: its axes' names and values), one row
+ * per cell, x varying fastest: the two coordinates, then `columns`, each [name, (k) => text].
+ */
+export function gridCsv(grid, columns, header = []) {
   const lines = header.map((h) => `# ${h}`);
-  const kept = ['energy_residual', 'periods', 'converged'];
-  lines.push(['model', 'method', ...PERFORMANCE_FIELDS, ...kept].join(','));
-  const results = [[runs[0], curves.primary]];
-  if (curves.overlay) results.push([runs[1], curves.overlay]);
-  for (const [run, r] of results) {
-    const perf = performanceOf(curves.omegas, r, m1, conv);
-    for (let i = 0; i < r.omega.length; i++) {
-      lines.push([run.model, run.method, ...PERFORMANCE_FIELDS.map((f) => String(perf[f][i])), ...kept.map((f) => String(r[f][i]))].join(','));
+  lines.push([grid.spec.x.axis, grid.spec.y.axis, ...columns.map(([name]) => name)].join(','));
+  const nx = grid.x.length;
+  for (let j = 0; j < grid.y.length; j++) {
+    for (let i = 0; i < nx; i++) {
+      const k = j * nx + i;
+      lines.push([String(grid.x[i]), String(grid.y[j]), ...columns.map(([, text]) => text(k))].join(','));
     }
   }
   return lines.join('\n') + '\n';
@@ -89,18 +109,7 @@ export function sweepSiCsv(curves, runs, m1, conv, { header = [] } = {}) {
  * names, then the characteristics, one row per cell, x varying fastest.
  */
 export function mapCsv(map, { header = [] } = {}) {
-  const lines = header.map((h) => `# ${h}`);
-  const fields = MAP_FIELDS;
-  lines.push([map.spec.x.axis, map.spec.y.axis, ...fields].join(','));
-  const v = map.values;
-  for (let j = 0; j < map.ny; j++) {
-    for (let i = 0; i < map.nx; i++) {
-      const k = j * map.nx + i;
-      const cells = fields.map((f) => (f === 'converged' ? String(v.converged[k] === 1) : String(v[f][k])));
-      lines.push([String(map.x[i]), String(map.y[j]), ...cells].join(','));
-    }
-  }
-  return lines.join('\n') + '\n';
+  return gridCsv(map, MAP_FIELDS.map((f) => [f, cellText(map.values, f)]), header);
 }
 
 /** Adds a "Save PNG" button (id `png-<canvas id>`) to the container of each canvas. */

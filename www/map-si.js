@@ -7,6 +7,7 @@
  */
 import { composite, mapAxis, MAP_FIELDS } from './map-grid.js';
 import { PERFORMANCE_FIELDS } from './units.js';
+import { cellText, gridCsv } from './export.js';
 
 /** The characteristics a drive's performance is made of. */
 const MADE_OF = ['mean_v2', 'a_n', 'a_v', 'eta'];
@@ -50,19 +51,9 @@ export function siCells(map, conv) {
  * cell, x varying fastest.
  */
 export function mapSiCsv(map, perf, { header = [] } = {}) {
-  const lines = header.map((h) => `# ${h}`);
-  const si = ['speed_m_s', 'useful_work_j', 'power_w', 'input_power_w', 'eta'];
-  const kept = MAP_FIELDS.filter((f) => !MADE_OF.includes(f));
-  lines.push([map.si.spec.x.axis, map.si.spec.y.axis, ...si, ...kept].join(','));
-  const v = map.values;
-  for (let j = 0; j < map.ny; j++) {
-    for (let i = 0; i < map.nx; i++) {
-      const k = j * map.nx + i;
-      const cells = [...si.map((f) => String(perf[f][k])), ...kept.map((f) => (f === 'converged' ? String(v.converged[k] === 1) : String(v[f][k])))];
-      lines.push([String(map.si.x[i]), String(map.si.y[j]), ...cells].join(','));
-    }
-  }
-  return lines.join('\n') + '\n';
+  const si = ['speed_m_s', 'useful_work_j', 'power_w', 'input_power_w', 'eta'].map((f) => [f, (k) => String(perf[f][k])]);
+  const kept = MAP_FIELDS.filter((f) => !MADE_OF.includes(f)).map((f) => [f, cellText(map.values, f)]);
+  return gridCsv(map.si, [...si, ...kept], header);
 }
 
 /** Where cell (i, j) of a map in SI is, in words: "f = 40 Hz, m₂ = 0.15 kg". */
