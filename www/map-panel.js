@@ -135,21 +135,21 @@ export class MapPanel {
   }
 
   /**
-   * The paper's grid of state `s`'s map: its own, or in SI the engine's conversion of its SI
-   * grid for its drive (`drive_map_spec`, which refuses in SI units). Throws the engine's Error.
+   * The paper's grid of state `s`'s map at the paper's parameters `params` and `omega`: its
+   * own, or in SI the engine's conversion of its SI grid for its drive (`drive_map_spec`,
+   * which refuses in SI units). Throws the engine's Error.
    */
-  paperSpec(s) {
-    if (s.units !== 'si') return specOf(s);
-    // A link's state may not have its paper fields derived from its drive yet.
-    const p = paperOf(s, this.wasm);
-    return this.wasm.drive_map_spec(paramsOf(p), p.omega, specOf(s), s.m1);
+  paperSpec(s, params, omega) {
+    return s.units === 'si' ? this.wasm.drive_map_spec(params, omega, specOf(s), s.m1) : specOf(s);
   }
 
   /** Null if the engine accepts the map of state `s`, else its reason. */
   check(s) {
     try {
+      // A link's state in SI may not have its paper fields derived from its drive yet.
       const p = s.units === 'si' ? paperOf(s, this.wasm) : s;
-      this.axes(paramsOf(p), p.omega, this.paperSpec(s));
+      const params = paramsOf(p);
+      this.axes(params, p.omega, this.paperSpec(s, params, p.omega));
       return null;
     } catch (e) {
       return this.engine.messageOf(e);
@@ -496,7 +496,7 @@ export class MapPanel {
   request(s) {
     const params = paramsOf(s);
     const settings = mapSettings(s);
-    const spec = this.paperSpec(s);
+    const spec = this.paperSpec(s, params, s.omega);
     // In SI the cells are the paper's grid's; the SI grid and m₁ say what they stand for.
     const si = s.units === 'si' ? { spec: specOf(s), m1: s.m1 } : null;
     const key = mapKey(params, s.omega, settings, spec) + (si ? JSON.stringify(si) : '');
@@ -562,10 +562,7 @@ export class MapPanel {
     const q = s['map-quantity'];
     // A map of the other unit system (just switched from) is not this state's map.
     let map = this.shown && Boolean(this.shown.si) === (s.units === 'si') ? this.shown : null;
-    let values;
-    if (map) {
-      values = map.stage === 'partial' ? composite(map, map.coarse, q) : map.values[q];
-    } else {
+    if (!map) {
       // Nothing computed yet (or the last map failed): the grid's axes over empty cells.
       let request;
       let axes;
@@ -580,7 +577,6 @@ export class MapPanel {
       const empty = {};
       for (const f of MAP_FIELDS) empty[f] = new Float64Array(n).fill(NaN);
       map = { spec, nx: spec.x.points, ny: spec.y.points, x: axes.x, y: axes.y, si: axes.si, values: empty, stage: 'empty', request: { omega: request.omega } };
-      values = empty[q];
     }
     // A partial map's contours would trace the seams between its rows and the coarse fill,
     // and cost a third of a frame each time: they wait for the map to be complete.
@@ -591,13 +587,14 @@ export class MapPanel {
     if (map.si) {
       // A real drive: the cells' SI values, and the design target's marks (map-si.js).
       perf = siCells(map, this.wasm);
-      values = perf[SI_MAP_FIELD[q]];
+      const values = perf[SI_MAP_FIELD[q]];
       const aim = target > 0 ? bestFor(perf, target, s.targetBy) : null;
       const best = aim ? aim.best?.index : bestCell(map, values, q, s);
       const speeds = target > 0 ? perf.speed_m_s : new Float64Array(0);
       placed = this.engine.drawMapSi(this.canvas, map.si.spec, map.si.m1, values, q, contours, best, speeds, target);
       this.showTarget(map, aim, s);
     } else {
+      const values = map.stage === 'partial' ? composite(map, map.coarse, q) : map.values[q];
       placed = this.engine.drawMap(this.canvas, map.spec, values, q, contours, bestCell(map, values, q, s));
     }
     this.drawn = { map, placed, perf, target, best: map.stage === 'refined' || map.stage === 'coarse' ? placed.best : undefined };
