@@ -11,8 +11,10 @@ async function agreesAt(page, omega) {
 
 test('a worker killed in the middle of a sweep: its chunks go to another, the pool refills, the curves complete', async ({ page }) => {
   test.setTimeout(120_000);
-  // 2000 points down to ω = 0.02: a refined sweep of a second or more, so the kill lands in it.
-  await open(page, '#omega-min=0.02&omega-points=2000');
+  // 2000 points down to ω = 0.02 with the integrator's "both" (Newmark's curves under the
+  // exact ones): a refined sweep of a second or more, so the kill lands in it. The exact
+  // curves alone now take some 200 ms, which a kill could miss.
+  await open(page, '#omega-min=0.02&omega-points=2000&method=both');
   await expect(page.locator('#sweep-text')).toContainText('computing the refined curves', { timeout: 30_000 });
   const before = await page.evaluate(() => {
     window.__workers = window.vibromotor.pool.slots.map((s) => s.worker);
@@ -31,9 +33,10 @@ test('a worker killed in the middle of a sweep: its chunks go to another, the po
       size: pool.slots.length,
       replaced: pool.slots.filter((s) => !window.__workers.includes(s.worker)).length,
       n: curves.omegas.length,
-      finite: curves.primary.eta.every(Number.isFinite),
+      finite: [curves.primary, curves.overlay].every((run) => run.eta.every(Number.isFinite)),
       omega: curves.omegas[k],
-      eta: curves.primary.eta[k],
+      // The exact run (drawn over Newmark's), which the native exact method answers.
+      eta: curves.overlay.eta[k],
     };
   });
   expect(after.size, 'the pool is full again').toBe(before);
