@@ -178,6 +178,31 @@ test('λ = 10⁶ at μ = 0.1: the exact integrator computes it at λ = 100\'s co
   await expect.poll(() => inHash(page, 'method')).toBe('exact');
 });
 
+test('the λ slider reaches 10⁹ (issue 10: λ up to 1e9 at no extra cost): its end is computed exactly and nears the ideal clutch; Newmark refuses it with the budget\'s reason', async ({ page }) => {
+  await open(page, '#omega=1');
+  const slider = page.locator('#slider-lambda');
+  // With Newmark's method (the read-outs' default) the slider's end is refused, and says why.
+  const before = await readouts(page);
+  await slider.focus();
+  await page.keyboard.press('End');
+  await expect(page.locator('#msg-lambda')).toContainText('1000000000 is not applied');
+  await expect(page.locator('#msg-lambda')).toContainText('choose the exact integrator');
+  await expect(page.locator('#param-lambda')).toHaveValue('100');
+  expect(await readouts(page)).toEqual(before);
+  // With the exact integrator the same key takes λ to 10⁹, computed as the native engine does.
+  await page.locator('#param-method').selectOption('exact');
+  await slider.focus();
+  await page.keyboard.press('End');
+  await expect(page.locator('#param-lambda')).toHaveValue('1000000000');
+  const stiff = exact(1, { lambda: 1e9 });
+  await expect.poll(async () => (await readouts(page))['out-a-v']).toBeCloseTo(stiff.a_v, 12);
+  expectAgreement(await readouts(page), stiff);
+  expect(await value(page, 'out-steps')).toBe(stiff.steps);
+  // The penalty model at λ = 10⁹ is the ideal clutch to some 1/λ (1.7e-10 relative).
+  const clutch = exact(1, { model: 'clutch' });
+  expect(Math.abs(stiff.mean_v2 - clutch.mean_v2) / clutch.mean_v2).toBeLessThan(1e-8);
+});
+
 test('the curves are computed exactly by default and say so', async ({ page }) => {
   await open(page);
   await expect(page.locator('#param-method')).toHaveValue('newmark'); // the paper's, for the read-outs
