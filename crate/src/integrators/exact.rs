@@ -225,8 +225,13 @@ impl Exact {
             } else {
                 None
             };
-            let tau = root.unwrap_or(left);
-            let [v1_sin, v1_sq, v2_sq, w_sq] = piece.integrals(tau, self.omega);
+            let tau = root.as_ref().map_or(left, |r| r.sigma);
+            // The root finder's own exponentials at τ where it has them: the same numbers.
+            let exps = match root.as_ref().and_then(|r| r.exps) {
+                Some(exps) => exps,
+                None => mode.exps(tau),
+            };
+            let [v1_sin, v1_sq, v2_sq, w_sq] = piece.integrals(tau, self.omega, &exps);
             sums.v1_sin += v1_sin;
             sums.v1_sq += v1_sq;
             sums.v2_sq += v2_sq;
@@ -236,7 +241,7 @@ impl Exact {
             if mode.kind != Kind::Free {
                 sums.engaged_time += tau;
             }
-            let basis = piece.basis_at(tau);
+            let basis = piece.basis_at(tau, &exps);
             if let Some(j) = jacobian.as_deref_mut() {
                 *j = piece.jacobian_from(&basis) * *j;
             }

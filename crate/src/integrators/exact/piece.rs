@@ -16,6 +16,14 @@ const ZERO: C64 = C64::new(0.0, 0.0);
 /// The switching function's rounding, relative to the sum of its coefficients' magnitudes.
 const NOISE: f64 = 1e-13;
 
+/// Where a piece's switching function turns negative: σ, and e^{νσ} for every node where the
+/// root finder evaluated them at σ itself (the piece's end then needs them again: its state
+/// and integrals; `None` where σ is a point of the scan, whose exponentials are marched).
+pub(crate) struct Crossing {
+    pub(crate) sigma: f64,
+    pub(crate) exps: Option<[C64; MAX_NODES]>,
+}
+
 /// A mode's motion from one state: each output as one real-valued exponential polynomial.
 pub(crate) struct Piece<'m> {
     mode: &'m Mode,
@@ -93,10 +101,12 @@ impl<'m> Piece<'m> {
         &self.coefficients[OUTPUTS * n..(OUTPUTS + 1) * n]
     }
 
-    /// The basis σᵏe^{νσ} at σ: its terms in `mode.half`, the only ones [`Piece::dot`]
-    /// reads (the others are left zero).
-    pub(crate) fn basis_at(&self, sigma: f64) -> [C64; MAX_TERMS] {
-        let exps = self.mode.exps(sigma);
+    /// The basis σᵏe^{νσ} at σ, given e^{νσ} for every node (`Mode::exps`): its terms in
+    /// `mode.half`, the only ones [`Piece::dot`] reads (the others are left zero).
+    ///
+    /// Why the exponentials are passed in: a piece's end needs them for its state and its
+    /// integrals alike, and they were computed twice there (some 3 % of a steady state).
+    pub(crate) fn basis_at(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> [C64; MAX_TERMS] {
         let mut b = [ZERO; MAX_TERMS];
         for &(t, _) in &self.mode.half {
             let (node, k) = self.mode.basis[t];
@@ -165,12 +175,13 @@ impl<'m> Piece<'m> {
         self.switching_at(sigma, &self.mode.exps(sigma))
     }
 
-    /// The first σ in (0, `until`] where the switching function turns negative, or `None`.
+    /// The first σ in (0, `until`] where the switching function turns negative (with the
+    /// exponentials there, see [`Crossing`]), or `None`.
     /// The function is sampled every `mode.scan` or closer, with its exact slope; a sign
     /// change brackets a root, and so does a minimum between two samples (found from the
     /// slope) that dips below zero, so that a short excursion is not missed. `work` counts
     /// the evaluations.
-    pub(crate) fn first_crossing(&self, until: f64, work: &mut u64) -> Option<f64> {
+    pub(crate) fn first_crossing(&self, until: f64, work: &mut u64) -> Option<Crossing> {
         let steps = (until / self.mode.scan).ceil().max(1.0);
         let h = until / steps;
         let nodes = self.mode.nodes.len();
@@ -231,16 +242,20 @@ impl<'m> Piece<'m> {
         (g_a, slope_a): (f64, f64),
         (g_b, slope_b): (f64, f64),
         work: &mut u64,
-    ) -> f64 {
+    ) -> Crossing {
         let mut x = hermite_root(a, b, (g_a, slope_a), (g_b, slope_b));
         if !(x > a && x < b) {
             x = 0.5 * (a + b);
         }
+        // The exponentials at b once b is a point evaluated here (the scan's are marched).
+        let mut exps_b = None;
         for _ in 0..MAX_ROOT_ITERATIONS {
             *work += 1;
-            let (g, slope) = self.switching(x);
+            let exps = self.mode.exps(x);
+            let (g, slope) = self.switching_at(x, &exps);
             if g < 0.0 {
                 b = x;
+                exps_b = Some(exps);
             } else {
                 a = x;
             }
@@ -251,7 +266,17 @@ impl<'m> Piece<'m> {
             };
             let resolution = 4.0 * f64::EPSILON * b.abs();
             if b - a <= resolution || step.abs() <= resolution {
-                return if b - x <= 2.0 * resolution { b } else { x };
+                return if b - x <= 2.0 * resolution {
+                    Crossing {
+                        sigma: b,
+                        exps: exps_b,
+                    }
+                } else {
+                    Crossing {
+                        sigma: x,
+                        exps: Some(exps),
+                    }
+                };
             }
             let newton = x - step;
             x = if newton > a && newton < b {
@@ -260,7 +285,10 @@ impl<'m> Piece<'m> {
                 0.5 * (a + b)
             };
         }
-        b
+        Crossing {
+            sigma: b,
+            exps: exps_b,
+        }
     }
 
     /// The switching function's slope and curvature at σ.
@@ -321,11 +349,11 @@ impl<'m> Piece<'m> {
         x
     }
 
-    /// The integrals of the characteristics over [0, τ]: ∫v1·sin ωt, ∫v1², ∫v2², ∫w².
-    pub(crate) fn integrals(&self, tau: f64, omega: f64) -> [f64; 4] {
+    /// The integrals of the characteristics over [0, τ]: ∫v1·sin ωt, ∫v1², ∫v2², ∫w², given
+    /// e^{ντ} for every node (`Mode::exps`).
+    pub(crate) fn integrals(&self, tau: f64, omega: f64, exps: &[C64; MAX_NODES]) -> [f64; 4] {
         let mode = self.mode;
         let nodes = &mode.nodes;
-        let exps = mode.exps(tau);
         let nu = |t: usize| nodes.get(mode.basis[t].0);
         let power = |t: usize| mode.basis[t].1;
         // ∫v1·sin(ω(t₀ + σ)), sin(ω(t₀ + σ)) = (−iZ·e^{iωσ} + i·conj(Z)·e^{−iωσ})/2.
@@ -513,7 +541,7 @@ mod tests {
 
         /// (u1, u2, v1, v2) at σ.
         fn state(&self, sigma: f64) -> [f64; 4] {
-            self.state_from(&self.basis_at(sigma))
+            self.state_from(&self.basis_at(sigma, &self.mode.exps(sigma)))
         }
 
         /// d/dσ of (u1, u2, v1, v2) at σ, from the basis' exact derivative.
@@ -640,7 +668,10 @@ mod tests {
                         }
                         let (ga, gb) = (a.switching(sigma), b.switching(sigma));
                         assert!((ga.0 - gb.0).abs() <= 1e-12 * (1.0 + gb.0.abs()));
-                        let (ia, ib) = (a.integrals(sigma, omega), b.integrals(sigma, omega));
+                        let (ia, ib) = (
+                            a.integrals(sigma, omega, &a.mode.exps(sigma)),
+                            b.integrals(sigma, omega, &b.mode.exps(sigma)),
+                        );
                         for i in 0..4 {
                             assert!(
                                 (ia[i] - ib[i]).abs() <= 1e-12 * (1.0 + ib[i].abs()),
