@@ -104,21 +104,21 @@ pub(crate) fn solve<I: Integrator>(
         let change = relative_change(periodic_part(from), periodic_part(to), &sums, period, omega);
         // The Newton step from the period's start, where it may decide convergence: only
         // from a record of the period, and where the jump is made (same mode at both ends).
-        let step = (accelerate && integrator.settles_by_newton_step())
-            .then(|| {
-                let mut probe = state;
-                match integrator.jump(&before, &mut probe, &record) {
-                    Jump::Done { .. } => Some(relative_change(
-                        periodic_part(from),
-                        periodic_part(integrator.point(&probe)),
-                        &sums,
-                        period,
-                        omega,
-                    )),
-                    _ => None,
-                }
-            })
-            .flatten();
+        // The probe is kept: the jump below, from the same state and record, is this one.
+        let probe = (accelerate && integrator.settles_by_newton_step()).then(|| {
+            let mut probe = state;
+            (integrator.jump(&before, &mut probe, &record), probe)
+        });
+        let step = match probe {
+            Some((Jump::Done { .. }, probe)) => Some(relative_change(
+                periodic_part(from),
+                periodic_part(integrator.point(&probe)),
+                &sums,
+                period,
+                omega,
+            )),
+            _ => None,
+        };
         let converged = integrator.settled(change, last_change, settings.tolerance, step);
         let out_of_work = work >= settings.max_steps && settings.periods.is_none();
         // A fixed number of periods (the paper's way) is integrated in full, converged or not.
@@ -181,7 +181,13 @@ pub(crate) fn solve<I: Integrator>(
             let worth_it = cost == 0 || (ratio < 1.0 && plain_periods > f64::from(cost + 1));
             if worth_it {
                 let origin = state;
-                let jumped = integrator.jump(&before, &mut state, &record);
+                let jumped = match probe {
+                    Some((jumped, probe)) => {
+                        state = probe;
+                        jumped
+                    }
+                    None => integrator.jump(&before, &mut state, &record),
+                };
                 match jumped {
                     Jump::Done {
                         extra_periods,
