@@ -103,11 +103,13 @@ impl Exact {
             }
             None => 1,
         };
-        let coupled = match settings.model {
+        let mut coupled = match settings.model {
             Model::Penalty => modes::engaged(params, omega)?,
             Model::Clutch => modes::locked(params, omega)?,
         };
-        let free = modes::free(params, omega)?;
+        let mut free = modes::free(params, omega)?;
+        free.note_switch_of_w();
+        coupled.note_switch_of_w();
         // The switch search samples every `scan` of a period: at an ω so small that a period
         // needs more samples than Newmark may take steps (2π/ω overflows at ω ≈ 1e-308), one
         // period would never end, and the step budget is only checked between periods.
@@ -462,6 +464,33 @@ mod tests {
             }
         }
         worst
+    }
+
+    /// The free mode's switching function is −w to the bit, the penalty's engaged mode's w,
+    /// so a piece takes its coefficients from w's (`Mode::switch_of_w`); the clutch's is its
+    /// contact force, computed on its own.
+    #[test]
+    fn the_switching_function_is_taken_from_w_where_it_is_w() {
+        let s = |model| Settings {
+            model,
+            method: crate::model::settings::Method::Exact,
+            ..Settings::default()
+        };
+        for omega in [0.1, 1.0, 3.0] {
+            let penalty = Exact::new(&paper(), omega, &s(Model::Penalty)).unwrap();
+            assert_eq!(
+                penalty.modes[0].switch_of_w,
+                Some(-1.0),
+                "free, ω = {omega}"
+            );
+            assert_eq!(
+                penalty.modes[1].switch_of_w,
+                Some(1.0),
+                "engaged, ω = {omega}"
+            );
+            let clutch = Exact::new(&paper(), omega, &s(Model::Clutch)).unwrap();
+            assert_eq!(clutch.modes[1].switch_of_w, None, "locked, ω = {omega}");
+        }
     }
 
     /// An ω whose period overflows (a property test found 5.6e-309) is refused, not scanned

@@ -218,5 +218,6 @@ pub(crate) fn build(
         conj_node,
         half,
         scan,
+        switch_of_w: None,
     })
 }

@@ -68,6 +68,11 @@ pub(crate) struct Mode {
     pub(crate) half: Vec<(usize, f64)>,
     /// The longest step at which the switching function is sampled to bracket its roots.
     pub(crate) scan: f64,
+    /// s where the switching function's response is s times w's, term by term and to the bit
+    /// (the free mode's is −w, the penalty's engaged mode's w), so that `Piece::restart` takes
+    /// its coefficients from w's instead of computing them a second time; `None` where it is
+    /// not, or not looked at (see [`Mode::note_switch_of_w`]).
+    pub(crate) switch_of_w: Option<f64>,
 }
 
 /// Each output's coefficients over a mode's basis for each source slot, in one block:
@@ -203,6 +208,21 @@ pub(crate) fn quadratic_terms(
 }
 
 impl Mode {
+    /// Looks whether the switching function's response is ±w's exactly, for
+    /// [`Mode::switch_of_w`]. Called once a mode is complete (the engaged mode of λ = 0
+    /// copies w's response over the free mode's after it is built).
+    pub(crate) fn note_switch_of_w(&mut self) {
+        let r = &self.response;
+        self.switch_of_w = [1.0, -1.0].into_iter().find(|&s| {
+            (0..SOURCES).all(|slot| {
+                r[(G, slot)]
+                    .iter()
+                    .zip(&r[(W, slot)])
+                    .all(|(g, w)| *g == *w * s)
+            })
+        });
+    }
+
     /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.
     pub(crate) fn exps(&self, sigma: f64) -> [C64; MAX_NODES] {
         let mut out = [C64::new(1.0, 0.0); MAX_NODES];

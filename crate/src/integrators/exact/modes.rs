@@ -317,6 +317,7 @@ impl Builder {
             conj_node,
             half,
             scan,
+            switch_of_w: None,
         })
     }
 }

@@ -67,6 +67,9 @@ impl<'m> Piece<'m> {
         self.coefficients.resize((OUTPUTS + 1) * n, ZERO);
         let (outputs, g_rate) = self.coefficients.split_at_mut(OUTPUTS * n);
         for (o, e) in outputs.chunks_exact_mut(n.max(1)).enumerate() {
+            if o == G && mode.switch_of_w.is_some() {
+                continue;
+            }
             let r: [&[C64]; SOURCES] = std::array::from_fn(|slot| &mode.response[(o, slot)]);
             for t in 0..n {
                 let mut v = r[CONST][t];
@@ -78,6 +81,14 @@ impl<'m> Piece<'m> {
                 let h = r[HARM][t] * z * 0.5;
                 e[t] += h;
                 e[mode.conj[t]] += h.conj();
+            }
+        }
+        if let Some(sign) = mode.switch_of_w {
+            // Its response is w's times `sign` exactly, so its coefficients are too (the same
+            // sums of the same products, negated or not).
+            let (w, g) = outputs.split_at_mut(G * n);
+            for (g, w) in g.iter_mut().zip(&w[W * n..]) {
+                *g = *w * sign;
             }
         }
         for (rate, (c, &(node, _))) in g_rate
