@@ -37,6 +37,21 @@ pub(crate) struct Piece<'m> {
     /// (4.6 KB) had to be zeroed for every period, while the fast path's modes use a handful
     /// of terms.
     coefficients: Vec<C64>,
+    /// The switching function's terms as its value and slope read them, one of each
+    /// conjugate pair (`Mode::half`) with the pair's weight (1 or 2) taken into both
+    /// coefficients: laid out in the order they are read, for the scan's hundred evaluations
+    /// a period (see `switching_at`).
+    switch_terms: Vec<SwitchTerm>,
+}
+
+/// One term of the switching function: weight × coefficient c, weight × c·ν, and the term's
+/// node and power of σ. The weight is 1 or 2, so taking it in first changes no bit.
+#[derive(Debug, Clone, Copy)]
+struct SwitchTerm {
+    c: C64,
+    rate: C64,
+    node: usize,
+    k: usize,
 }
 
 impl<'m> Piece<'m> {
@@ -46,6 +61,7 @@ impl<'m> Piece<'m> {
             mode,
             z: ZERO,
             coefficients: Vec::with_capacity((OUTPUTS + 1) * mode.basis.len()),
+            switch_terms: Vec::with_capacity(mode.half.len()),
         };
         piece.restart(mode, t0, state, omega);
         piece
@@ -97,6 +113,15 @@ impl<'m> Piece<'m> {
         {
             *rate = *c * mode.nodes.get(node);
         }
+        self.switch_terms.clear();
+        let (g, rate) = (&outputs[G * n..(G + 1) * n], &*g_rate);
+        self.switch_terms
+            .extend(mode.half.iter().map(|&(t, w)| SwitchTerm {
+                c: g[t] * w,
+                rate: rate[t] * w,
+                node: mode.basis[t].0,
+                k: mode.basis[t].1,
+            }));
         (self.mode, self.z) = (mode, z);
     }
 
@@ -154,14 +179,17 @@ impl<'m> Piece<'m> {
         let (mut g, mut slope) = (0.0, 0.0);
         // A term c·σᵏe^{νσ} has the slope c·(ν·σᵏ + k·σᵏ⁻¹)e^{νσ}: with r = c·ν precomputed,
         // its real parts are Re(c·e) and Re(r·e), two real products each; one term of each
-        // conjugate pair stands for both (see `Mode::half`).
-        let (out, rate) = (self.out(G), self.g_rate());
-        for &(t, w) in &self.mode.half {
-            let (c, r) = (out[t], rate[t]);
-            let (node, k) = self.mode.basis[t];
+        // conjugate pair stands for both, weighted (see `Mode::half`, `SwitchTerm`).
+        for &SwitchTerm {
+            c,
+            rate: r,
+            node,
+            k,
+        } in &self.switch_terms
+        {
             let e = exps[node];
-            let ce = w * (c.re * e.re - c.im * e.im);
-            let re = w * (r.re * e.re - r.im * e.im);
+            let ce = c.re * e.re - c.im * e.im;
+            let re = r.re * e.re - r.im * e.im;
             match k {
                 0 => {
                     g += ce;
