@@ -19,7 +19,7 @@
  * (it is not a dependency of the project: without it the script says so and exits 0).
  */
 import { execFileSync, spawnSync } from 'node:child_process';
-import { readFileSync, statSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
@@ -68,6 +68,12 @@ async function main() {
     await child(pkg, process.argv[i + 1], Number(process.argv[i + 2]));
     return;
   }
+  const wasm = join(pkg, 'vibromotor_bg.wasm');
+  if (!existsSync(wasm)) {
+    console.log(`bench/count.mjs: no ${wasm}; build it first (npm run build)`);
+    process.exitCode = 1;
+    return;
+  }
   try {
     execFileSync('valgrind', ['--version'], { stdio: 'ignore' });
   } catch {
@@ -81,7 +87,6 @@ async function main() {
     const n = what === 'baseline' ? 1 : sweeps;
     per[what] = (instructions(pkg, what, n + 1) - instructions(pkg, what, 1)) / n;
   }
-  const wasm = join(pkg, 'vibromotor_bg.wasm');
   const m = (x) => `${(x / 1e6).toFixed(1)} M`;
   console.log(`\nInstructions per SWEEP-120 in Node ${process.version} (V8, TurboFan), valgrind's callgrind; ${wasm}: ${statSync(wasm).size.toLocaleString('en')} bytes`);
   console.log(`| figure | instructions | baseline ÷ this |`);
