@@ -4,7 +4,7 @@
  * method warm-started, Newmark's) and for one sweep of the plain-JS baseline, counted by
  * valgrind's callgrind, and their ratios.
  *
- *   node bench/count.mjs [--pkg www/pkg] [--sweeps 10]
+ *   node bench/count.mjs [--pkg www/pkg] [--sweeps 10]   (at least 5)
  *
  * Why: this machine's speed swings by 2× from minute to minute, and not alike for the baseline
  * and the engine, so the timed ratio of bench/run.mjs moves with the load (33–40× in four runs
@@ -80,7 +80,9 @@ async function main() {
     console.log('bench/count.mjs: valgrind is not installed; no instruction counts');
     return;
   }
-  const sweeps = Math.max(1, Number(option('sweeps', 10)));
+  // At least five: the second sweep of a run counts some 12 % fewer instructions than those
+  // after it (46 M against 52 M, measured), so one or two would understate a sweep.
+  const sweeps = Math.max(5, Number(option('sweeps', 10)));
   const per = {};
   for (const what of ['exact', 'warm', 'newmark', 'baseline']) {
     // The baseline's sweep is some 30 times the engine's: one more is enough to count it.
