@@ -29,9 +29,7 @@ pub(crate) struct Piece<'m> {
     mode: &'m Mode,
     /// e^{iωt₀}.
     z: C64,
-    /// Each output's coefficients over the mode's basis, output after output, and then the
-    /// switching function's coefficients times each term's exponent ν (with those its slope
-    /// costs two real products a term, as its value does; see `switching_at`).
+    /// Each output's coefficients over the mode's basis, output after output.
     ///
     /// Sized to the mode's basis, not to [`MAX_TERMS`]: a fixed block for the largest basis
     /// (4.6 KB) had to be zeroed for every period, while the fast path's modes use a handful
@@ -40,7 +38,8 @@ pub(crate) struct Piece<'m> {
     /// The switching function's terms as its value and slope read them, one of each
     /// conjugate pair (`Mode::half`) with the pair's weight (1 or 2) taken into both
     /// coefficients: laid out in the order they are read, for the scan's hundred evaluations
-    /// a period (see `switching_at`).
+    /// a period (see `switching_at`), and with each coefficient times the term's exponent ν,
+    /// so that the slope costs two real products a term, as the value does.
     switch_terms: Vec<SwitchTerm>,
 }
 
@@ -60,7 +59,7 @@ impl<'m> Piece<'m> {
         let mut piece = Self {
             mode,
             z: ZERO,
-            coefficients: Vec::with_capacity((OUTPUTS + 1) * mode.basis.len()),
+            coefficients: Vec::with_capacity(OUTPUTS * mode.basis.len()),
             switch_terms: Vec::with_capacity(mode.half.len()),
         };
         piece.restart(mode, t0, state, omega);
@@ -80,8 +79,8 @@ impl<'m> Piece<'m> {
         }
         let n = mode.basis.len();
         self.coefficients.clear();
-        self.coefficients.resize((OUTPUTS + 1) * n, ZERO);
-        let (outputs, g_rate) = self.coefficients.split_at_mut(OUTPUTS * n);
+        self.coefficients.resize(OUTPUTS * n, ZERO);
+        let outputs = &mut self.coefficients[..];
         for (o, e) in outputs.chunks_exact_mut(n.max(1)).enumerate() {
             if o == G && mode.switch_of_w.is_some() {
                 continue;
@@ -107,21 +106,17 @@ impl<'m> Piece<'m> {
                 *g = *w * sign;
             }
         }
-        for (rate, (c, &(node, _))) in g_rate
-            .iter_mut()
-            .zip(outputs[G * n..(G + 1) * n].iter().zip(&mode.basis))
-        {
-            *rate = *c * mode.nodes.get(node);
-        }
         self.switch_terms.clear();
-        let (g, rate) = (&outputs[G * n..(G + 1) * n], &*g_rate);
-        self.switch_terms
-            .extend(mode.half.iter().map(|&(t, w)| SwitchTerm {
+        let g = &outputs[G * n..(G + 1) * n];
+        self.switch_terms.extend(mode.half.iter().map(|&(t, w)| {
+            let (node, k) = mode.basis[t];
+            SwitchTerm {
                 c: g[t] * w,
-                rate: rate[t] * w,
-                node: mode.basis[t].0,
-                k: mode.basis[t].1,
-            }));
+                rate: g[t] * mode.nodes.get(node) * w,
+                node,
+                k,
+            }
+        }));
         (self.mode, self.z) = (mode, z);
     }
 
@@ -129,12 +124,6 @@ impl<'m> Piece<'m> {
     fn out(&self, o: usize) -> &[C64] {
         let n = self.mode.basis.len();
         &self.coefficients[o * n..(o + 1) * n]
-    }
-
-    /// The switching function's coefficients times each term's exponent.
-    fn g_rate(&self) -> &[C64] {
-        let n = self.mode.basis.len();
-        &self.coefficients[OUTPUTS * n..(OUTPUTS + 1) * n]
     }
 
     /// The basis σᵏe^{νσ} at σ, given e^{νσ} for every node (`Mode::exps`): its terms in
@@ -336,13 +325,17 @@ impl<'m> Piece<'m> {
         let (mut slope, mut curvature) = (0.0, 0.0);
         // A term c·σᵏe^{νσ} has the slope (r·σᵏ + k·c·σᵏ⁻¹)e^{νσ} with r = c·ν, and the
         // curvature (r·ν·σᵏ + 2k·r·σᵏ⁻¹ + k(k − 1)·c·σᵏ⁻²)e^{νσ}.
-        let (out, rate) = (self.out(G), self.g_rate());
-        for &(t, w) in &self.mode.half {
-            let (c, r) = (out[t], rate[t]);
-            let (node, k) = self.mode.basis[t];
+        // The terms as the scan reads them, weighted (see `SwitchTerm`).
+        for &SwitchTerm {
+            c,
+            rate: r,
+            node,
+            k,
+        } in &self.switch_terms
+        {
             let e = exps[node];
             let rr = r * self.mode.nodes.get(node);
-            let (ce, re, rre) = (w * (c * e).re, w * (r * e).re, w * (rr * e).re);
+            let (ce, re, rre) = ((c * e).re, (r * e).re, (rr * e).re);
             let kf = k as f64;
             let p = |j: i32| if j < 0 { 0.0 } else { sigma.powi(j) };
             let k = k as i32;
