@@ -22,6 +22,12 @@ export const PAPER = {
   initial: { u1: 0, u2: 0, v1: 0.05, v2: 0.15 },
 };
 
+/** SWEEP-120's grid, which the baseline and the engine are timed over: ω = 0.1 … 3.0 in 120
+ * evenly spaced points. */
+export function sweep120() {
+  return Float64Array.from({ length: 120 }, (_, i) => 0.1 + (2.9 * i) / 119);
+}
+
 /** Periods integrated per ω. */
 export const PERIODS = 40;
 

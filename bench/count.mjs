@@ -32,9 +32,8 @@ const CASES = {
 
 /** One run inside valgrind: `sweeps` sweeps of `what` ('baseline' or a key of CASES). */
 async function child(pkg, what, sweeps) {
-  const { baselineSweep, PAPER } = await import(pathToFileURL(join(HERE, 'baseline.js')).href);
-  // SWEEP-120's grid, as bench/harness.js lays it out: ω = 0.1 … 3.0 in 120 points.
-  const omegas = Float64Array.from({ length: 120 }, (_, i) => 0.1 + (2.9 * i) / 119);
+  const { baselineSweep, PAPER, sweep120 } = await import(pathToFileURL(join(HERE, 'baseline.js')).href);
+  const omegas = sweep120();
   if (what === 'baseline') {
     for (let i = 0; i < sweeps; i++) baselineSweep(PAPER, omegas);
     return;

@@ -15,7 +15,7 @@
  */
 import { SweepPool } from '../www/sweep-pool.js';
 import init, { sweep_packed } from '../www/pkg/vibromotor.js';
-import { baselineSweep, PAPER } from './baseline.js';
+import { baselineSweep, PAPER, sweep120 } from './baseline.js';
 
 const query = new URLSearchParams(location.search);
 /** Timed runs of the engine after the warm-up; the median is reported. */
@@ -33,11 +33,6 @@ const WARMUP = 3;
 const SETTINGS = JSON.parse(query.get('settings') ?? '{}');
 /** The reference: a step ten times finer than the automatic one and a tight tolerance. */
 const REFERENCE_SETTINGS = { dt: 0.0005, tolerance: 1e-11 };
-
-/** ω = 0.1 … 3.0 in 120 evenly spaced points. */
-export function sweep120() {
-  return Float64Array.from({ length: 120 }, (_, i) => 0.1 + (2.9 * i) / 119);
-}
 
 function median(values) {
   const s = [...values].sort((x, y) => x - y);

@@ -8,6 +8,7 @@
  */
 import { SweepPool } from '../www/sweep-pool.js';
 import init, { sweep_packed } from '../www/pkg/vibromotor.js';
+import { sweep120 } from './baseline.js';
 
 const checks = [];
 const check = (ok, text) => checks.push({ ok: Boolean(ok), text });
@@ -24,7 +25,7 @@ async function rejection(promise) {
 
 async function main() {
   await init();
-  const omegas = Float64Array.from({ length: 120 }, (_, i) => 0.1 + (2.9 * i) / 119);
+  const omegas = sweep120();
   const pool = new SweepPool();
   await pool.ready;
   check(pool.size >= 1, `the pool started ${pool.size} workers`);
