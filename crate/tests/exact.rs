@@ -180,3 +180,69 @@ fn exact_histories_follow_newmarks_motion_and_are_sampled_as_asked() {
         }
     }
 }
+
+/// The orbit's characteristics taken from the period a Newton step ends on, corrected along
+/// the step to first order (`analysis::steady`), are those the plain periods reach without
+/// Newton, where each period only contracts towards the orbit: every characteristic and
+/// dissipation within 1e-11, the energy balance within 1e-12, in fewer periods.
+#[test]
+fn the_corrected_period_is_the_orbit_plain_periods_reach() {
+    let plain = Settings {
+        method: Method::Exact,
+        accelerate: false,
+        ..Settings::default()
+    };
+    let stiff = Params {
+        lambda: 1e6,
+        ..paper()
+    };
+    let resisting = Params {
+        f2: -0.001,
+        ..paper()
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-11 * a.abs().max(b.abs());
+    for (name, p) in [
+        ("paper", paper()),
+        ("λ = 1e6", stiff),
+        ("f2 < 0", resisting),
+    ] {
+        for omega in [0.3, 1.0, 2.2] {
+            let fast = exact(&p, omega, Model::Penalty);
+            let slow = characteristics(&p, omega, &plain).unwrap();
+            assert!(fast.converged && slow.converged, "{name}, ω = {omega}");
+            for (what, a, b) in [
+                ("mean v2", fast.mean_v2, slow.mean_v2),
+                ("A_n", fast.a_n, slow.a_n),
+                ("A_v", fast.a_v, slow.a_v),
+                ("η", fast.eta, slow.eta),
+                ("h1's dissipation", fast.dissipated_h1, slow.dissipated_h1),
+                ("h2's dissipation", fast.dissipated_h2, slow.dissipated_h2),
+                (
+                    "λ's dissipation",
+                    fast.dissipated_coupling,
+                    slow.dissipated_coupling,
+                ),
+                (
+                    "engaged fraction",
+                    fast.engaged_fraction,
+                    slow.engaged_fraction,
+                ),
+            ] {
+                assert!(
+                    close(a, b),
+                    "{name}, ω = {omega}: {what} {a:e} against {b:e}"
+                );
+            }
+            assert!(
+                fast.energy_residual.abs() <= 1e-12,
+                "{name}, ω = {omega}: {fast:?}"
+            );
+            assert!(
+                fast.periods < slow.periods,
+                "{name}, ω = {omega}: {} periods against {}",
+                fast.periods,
+                slow.periods
+            );
+        }
+    }
+}

@@ -14,6 +14,12 @@
 //! not balance its energy, and where the period after a jump changes no less than the one
 //! before it, the solver stops jumping and continues with plain periods.
 //!
+//! **Sparing the confirming period.** Where the integrator records the gradients of a period's
+//! integrals with respect to its start (the exact one, for the penalty model), the period a
+//! Newton step ends on gives the orbit's characteristics itself once Newton's quadratic
+//! convergence puts the step's landing at rounding: corrected along the step to first order
+//! and checked by their energy balance (see [`orbit_from`]).
+//!
 //! The work is counted in integration steps, substeps and the Jacobian's periods included, and
 //! bounded by the step budget.
 
@@ -86,6 +92,10 @@ pub(crate) fn solve<I: Integrator>(
     let mut accelerate = settings.accelerate && settings.periods.is_none();
     let mut record = I::Record::default();
     let mut last_change = f64::INFINITY;
+    // The size of the Newton step the period before jumped by, and this period's.
+    // The size of the Newton step the period before jumped by, the one before it, and this
+    // period's.
+    let (mut last_step, mut step_before, mut jumped_by) = (None, None, None);
     // The state a jump started from, kept until the period after it confirms the jump.
     let mut pre_jump: Option<I::State> = None;
     // Periods integrated only to build a Jacobian count as periods done, and every step taken
@@ -98,6 +108,9 @@ pub(crate) fn solve<I: Integrator>(
         let before = state;
         let mut sums = Integrals::default();
         record.clear();
+        if may_settle_by_correction(last_step, step_before) {
+            record.want_gradients();
+        }
         integrator.period(&mut state, &mut sums, accelerate.then_some(&mut record));
         work += sums.steps;
         let (from, to) = (integrator.point(&before), integrator.point(&state));
@@ -119,6 +132,14 @@ pub(crate) fn solve<I: Integrator>(
             )),
             _ => None,
         };
+        if let (Some((Jump::Done { .. }, probe)), Some(step)) = (&probe, step) {
+            let steps = (step, last_step);
+            if let Some(mut c) = orbit_from(integrator, &record, &sums, (from, to), probe, steps) {
+                c.periods = k + extra;
+                c.steps = work;
+                return Ok((c, *probe));
+            }
+        }
         let converged = integrator.settled(change, last_change, settings.tolerance, step);
         let out_of_work = work >= settings.max_steps && settings.periods.is_none();
         // A fixed number of periods (the paper's way) is integrated in full, converged or not.
@@ -188,6 +209,7 @@ pub(crate) fn solve<I: Integrator>(
                     }
                     None => integrator.jump(&before, &mut state, &record),
                 };
+                jumped_by = step;
                 match jumped {
                     Jump::Done {
                         extra_periods,
@@ -220,8 +242,91 @@ pub(crate) fn solve<I: Integrator>(
             }
         }
         last_change = change;
+        step_before = last_step;
+        last_step = jumped_by.take();
     }
     unreachable!("the loop returns at its last period")
+}
+
+/// Whether the coming period may end the search by [`orbit_from`], so that its gradients are
+/// worth recording: where the period before jumped by `last` (the one before it by `before`),
+/// Newton's quadratic convergence puts the coming step near C·`last`², C = `last`/`before`²
+/// (1 before there are two), and its prediction C·step³/`last`² within a hundred times
+/// [`CORRECTED_LIMIT`].
+fn may_settle_by_correction(last: Option<f64>, before: Option<f64>) -> bool {
+    let Some(last) = last else {
+        return false;
+    };
+    let c = before.map_or(1.0, |b| last / (b * b));
+    let step = c * last * last;
+    step * step * step / (last * last) <= 100.0 * CORRECTED_LIMIT
+}
+
+/// How near the periodic orbit, relative to each component's scale, the start of a period
+/// must be (as Newton's quadratic convergence predicts it) for its first-order correction to
+/// stand for the orbit's characteristics.
+const CORRECTED_LIMIT: f64 = 1e-15;
+
+/// The largest relative energy-balance residual a corrected period may keep: the balance
+/// holds on the orbit, so the correction of each integral is checked against the others'.
+const CORRECTED_RESIDUAL: f64 = 1e-12;
+
+/// The characteristics of the periodic orbit from the period just integrated, where a Newton
+/// step of relative size `step` from its start lands on the orbit to within [`CORRECTED_LIMIT`]
+/// and the integrator can correct the period's integrals to first order for that step.
+///
+/// Why: Newton's method converges quadratically, so once the period before jumped by
+/// `last_step`, this period's start is some C·`last_step`² from the orbit and the step from
+/// it lands some C·`step`² away, C = `step`/`last_step`². Where that is at rounding, the orbit
+/// is known as well as one more period would show it, and its characteristics differ from
+/// this period's by their gradient along the step, which the exact integrator records: the
+/// period that would only confirm the orbit is spared. The energy balance of the corrected
+/// integrals checks the correction; where it fails, the search goes on as before.
+fn orbit_from<I: Integrator>(
+    integrator: &I,
+    record: &I::Record,
+    sums: &Integrals,
+    (from, to): (Point, Point),
+    probe: &I::State,
+    (step, last_step): (f64, Option<f64>),
+) -> Option<Characteristics> {
+    let last = last_step.filter(|&l| l > step)?;
+    let predicted = step / (last * last) * step * step;
+    // (NaN fails both tests.)
+    if predicted.is_nan() || predicted > CORRECTED_LIMIT {
+        return None;
+    }
+    let jumped = integrator.point(probe);
+    let shift = [
+        jumped.u1 - from.u1,
+        jumped.v1 - from.v1,
+        jumped.v2 - from.v2,
+    ];
+    let (delta, drift) = integrator.corrected(record, shift)?;
+    let corrected = Integrals {
+        v1_sin: sums.v1_sin + delta.v1_sin,
+        v1_sq: sums.v1_sq + delta.v1_sq,
+        v2_sq: sums.v2_sq + delta.v2_sq,
+        w_sq_engaged: sums.w_sq_engaged + delta.w_sq_engaged,
+        engaged_time: sums.engaged_time + delta.engaged_time,
+        ..*sums
+    };
+    let (params, omega) = (integrator.params(), integrator.omega());
+    let mut c = Characteristics::from_period(
+        params,
+        omega,
+        &corrected,
+        to.u2 - from.u2 + drift,
+        f64::NAN,
+        0,
+        integrator.chatter_bound(),
+    );
+    if c.energy_residual.is_nan() || c.energy_residual.abs() > CORRECTED_RESIDUAL {
+        return None;
+    }
+    c.converged = true;
+    c.change = predicted;
+    Some(c)
 }
 
 /// Jumps that may fail to bring the boundaries closer before the solver stops jumping.
@@ -294,5 +399,96 @@ impl Task for Steady<'_> {
         let (c, end) = solve(integrator, self.settings, start)?;
         let p = integrator.point(&end);
         Ok((c, [p.u1, p.u2, p.v1, p.v2]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrators::exact::{Exact, Jacobian};
+    use crate::known::paper;
+    use crate::model::settings::Method;
+
+    /// The period a Newton step ends on, corrected along the step ([`orbit_from`]), against
+    /// the period it spares: the one integrated from where the step lands. The correction
+    /// must take the characteristics from the first to the second, not merely pass.
+    #[test]
+    fn a_corrected_period_is_the_period_it_spares() {
+        let settings = Settings {
+            method: Method::Exact,
+            ..Settings::default()
+        };
+        let stiff = Params {
+            lambda: 1e6,
+            ..paper()
+        };
+        // Whether some correction took a characteristic a thousand times nearer.
+        let mut mattered = false;
+        for (name, params) in [("paper", paper()), ("λ = 1e6", stiff)] {
+            for omega in [0.3, 1.0, 2.2] {
+                let exact = Exact::new(&params, omega, &settings).unwrap();
+                let period = 2.0 * std::f64::consts::PI / omega;
+                let of = |sums: &Integrals, drift: f64| {
+                    Characteristics::from_period(&params, omega, sums, drift, f64::NAN, 0, 0.0)
+                };
+                let (mut state, mut last_step) = (exact.initial(), None);
+                let mut accepted = false;
+                for _ in 0..12 {
+                    let before = state;
+                    let (mut sums, mut record) = (Integrals::default(), Jacobian::default());
+                    record.want_gradients();
+                    exact.period(&mut state, &mut sums, Some(&mut record));
+                    let (from, to) = (exact.point(&before), exact.point(&state));
+                    let mut probe = state;
+                    let jumped = exact.jump(&before, &mut probe, &record);
+                    assert!(matches!(jumped, Jump::Done { .. }), "{name}, ω = {omega}");
+                    let landed = periodic_part(exact.point(&probe));
+                    let step = relative_change(periodic_part(from), landed, &sums, period, omega);
+                    let steps = (step, last_step);
+                    let corrected = orbit_from(&exact, &record, &sums, (from, to), &probe, steps);
+                    if let Some(c) = corrected {
+                        let (mut next, mut spared) = (probe, Integrals::default());
+                        exact.period(&mut next, &mut spared, None);
+                        let confirm = of(&spared, exact.point(&next).u2 - exact.point(&probe).u2);
+                        let plain = of(&sums, to.u2 - from.u2);
+                        for (what, x, y, z) in [
+                            ("A_v", c.a_v, plain.a_v, confirm.a_v),
+                            ("mean v2", c.mean_v2, plain.mean_v2, confirm.mean_v2),
+                            (
+                                "h1",
+                                c.dissipated_h1,
+                                plain.dissipated_h1,
+                                confirm.dissipated_h1,
+                            ),
+                            (
+                                "h2",
+                                c.dissipated_h2,
+                                plain.dissipated_h2,
+                                confirm.dissipated_h2,
+                            ),
+                            (
+                                "λ",
+                                c.dissipated_coupling,
+                                plain.dissipated_coupling,
+                                confirm.dissipated_coupling,
+                            ),
+                        ] {
+                            let (error, uncorrected) = ((x - z).abs(), (y - z).abs());
+                            let rounding = 1e-14 * z.abs();
+                            assert!(
+                                error <= 1e-13 * z.abs() && (error <= uncorrected || uncorrected <= rounding),
+                                "{name}, ω = {omega}, {what}: corrected {x:e}, uncorrected {y:e}, spared {z:e}"
+                            );
+                            mattered |= uncorrected > 1e3 * error.max(rounding);
+                        }
+                        accepted = true;
+                        break;
+                    }
+                    (state, last_step) = (probe, Some(step));
+                }
+                assert!(accepted, "{name}, ω = {omega}: no period was corrected");
+            }
+        }
+        assert!(mattered, "no correction changed anything");
     }
 }

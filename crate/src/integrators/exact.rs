@@ -25,7 +25,7 @@ use super::integrator::{Integrator, Jump, Point, Record};
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
 use crate::model::settings::{check_omega, Model, Settings, MAX_STEPS_PER_PERIOD};
-use mode::{Kind, Mode};
+use mode::{Kind, Mode, G, U2};
 use piece::Piece;
 
 /// The steady-state tolerance the exact integrator iterates to at least. Newton converges
@@ -72,19 +72,50 @@ pub(crate) struct Exact {
     modes: [Mode; 2],
 }
 
-/// The period map's Jacobian on (u1, v1, v2), accumulated over a period.
+/// The period map's Jacobian on (u1, v1, v2), accumulated over a period, and for the penalty
+/// model the gradients of the period's integrals and of u2's drift with respect to the
+/// period's starting (u1, v1, v2) (see [`Integrator::corrected`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Jacobian(Matrix3<f64>);
+pub(crate) struct Jacobian {
+    map: Matrix3<f64>,
+    /// ∂(∫v1·sin ωt, ∫v1², ∫v2², ∫w² engaged, engaged time)/∂(u1, v1, v2)(0).
+    integrals: [[f64; 3]; 5],
+    /// ∂(u2(T) − u2(0))/∂(u1, v1, v2)(0).
+    drift: [f64; 3],
+    /// Whether the gradients are recorded (see [`Record::want_gradients`]).
+    gradients: bool,
+}
 
 impl Default for Jacobian {
     fn default() -> Self {
-        Jacobian(Matrix3::identity())
+        Jacobian {
+            map: Matrix3::identity(),
+            integrals: [[0.0; 3]; 5],
+            drift: [0.0; 3],
+            gradients: false,
+        }
     }
 }
 
 impl Record for Jacobian {
     fn clear(&mut self) {
-        self.0 = Matrix3::identity();
+        *self = Self::default();
+    }
+
+    fn want_gradients(&mut self) {
+        self.gradients = true;
+    }
+}
+
+/// `row`·`matrix`: a gradient with respect to a piece's start carried back to the period's.
+fn through(row: [f64; 3], matrix: &Matrix3<f64>) -> [f64; 3] {
+    std::array::from_fn(|c| (0..3).map(|r| row[r] * matrix[(r, c)]).sum())
+}
+
+/// Adds `row` to `acc`, component by component.
+fn accumulate(acc: &mut [f64; 3], row: [f64; 3]) {
+    for (a, r) in acc.iter_mut().zip(row) {
+        *a += r;
     }
 }
 
@@ -206,8 +237,11 @@ impl Exact {
         s: &mut ExactState,
         span: f64,
         sums: &mut Integrals,
-        mut jacobian: Option<&mut Matrix3<f64>>,
+        mut jacobian: Option<&mut Jacobian>,
     ) {
+        // The gradients are the penalty model's: its field is continuous at the switches,
+        // so moving a switch moves no integral to first order (the clutch's lock is a jump).
+        let gradients = !self.clutch();
         let end = s.t + span;
         // One piece, restarted at each switch (see `Piece::restart`), built in place here
         // rather than moved (it holds a few kilobytes).
@@ -233,7 +267,10 @@ impl Exact {
                 Some(exps) => exps,
                 None => mode.exps(tau),
             };
-            let [v1_sin, v1_sq, v2_sq, w_sq] = piece.integrals(tau, self.omega, &exps);
+            let mut gradient = [[0.0; 3]; 4];
+            let wanted = gradients && jacobian.as_ref().is_some_and(|j| j.gradients);
+            let [v1_sin, v1_sq, v2_sq, w_sq] =
+                piece.integrals(tau, self.omega, &exps, wanted.then_some(&mut gradient));
             sums.v1_sin += v1_sin;
             sums.v1_sq += v1_sq;
             sums.v2_sq += v2_sq;
@@ -245,7 +282,26 @@ impl Exact {
             }
             let basis = piece.basis_at(tau, &exps);
             if let Some(j) = jacobian.as_deref_mut() {
-                *j = piece.jacobian_from(&basis) * *j;
+                if wanted {
+                    // This piece's gradients, taken back to the period's start through the
+                    // Jacobian of the pieces before it.
+                    let engaged = mode.kind == Kind::Engaged;
+                    for (i, g) in gradient.into_iter().enumerate() {
+                        if i < 3 || engaged {
+                            accumulate(&mut j.integrals[i], through(g, &j.map));
+                        }
+                    }
+                    accumulate(&mut j.drift, through(piece.sensitivity(U2, &basis), &j.map));
+                    if root.is_some() {
+                        // The switch moves by −δg/ġ: the engaged time gains that where an
+                        // engaged piece ends, and loses it where a free one does.
+                        let slope = piece.switching_slope(tau, &exps);
+                        let g = through(piece.sensitivity(G, &basis), &j.map);
+                        let sign = if engaged { -1.0 } else { 1.0 };
+                        accumulate(&mut j.integrals[4], g.map(|x| sign * x / slope));
+                    }
+                }
+                j.map = piece.jacobian_from(&basis) * j.map;
             }
             let [u1, u2, v1, v2] = piece.state_from(&basis);
             (s.u1, s.u2, s.v1, s.v2) = (u1, u2, v1, v2);
@@ -254,7 +310,7 @@ impl Exact {
                 sums.switches += 1;
                 let saltation = self.switch(s);
                 if let Some(j) = jacobian.as_deref_mut() {
-                    *j = saltation * *j;
+                    j.map = saltation * j.map;
                 }
             }
         }
@@ -342,7 +398,7 @@ impl Integrator for Exact {
         record: Option<&mut Jacobian>,
     ) {
         let start = s.t;
-        let mut jacobian = record.map(|r| &mut r.0);
+        let mut jacobian = record;
         for k in 1..=steps {
             // Each step ends on the grid, so the times carry no accumulated rounding.
             let end = start + k as f64 * self.dt;
@@ -358,6 +414,24 @@ impl Integrator for Exact {
 
     fn jump_cost(&self) -> u32 {
         0
+    }
+
+    fn corrected(&self, record: &Jacobian, shift: [f64; 3]) -> Option<(Integrals, f64)> {
+        if self.clutch() || !record.gradients {
+            return None;
+        }
+        let along = |g: &[f64; 3]| g.iter().zip(&shift).map(|(g, s)| g * s).sum::<f64>();
+        let [v1_sin, v1_sq, v2_sq, w_sq_engaged, engaged_time] =
+            record.integrals.each_ref().map(along);
+        let sums = Integrals {
+            v1_sin,
+            v1_sq,
+            v2_sq,
+            w_sq_engaged,
+            engaged_time,
+            ..Integrals::default()
+        };
+        Some((sums, along(&record.drift)))
     }
 
     fn jump(&self, before: &ExactState, after: &mut ExactState, record: &Jacobian) -> Jump {
@@ -376,7 +450,7 @@ impl Integrator for Exact {
                 extra_steps: 0,
             };
         }
-        let j = record.0;
+        let j = record.map;
         let mut next = *after;
         if self.clutch() && after.coupled {
             // On the locked manifold the coordinates are (u1, v): v1 = v2 = v.
@@ -460,7 +534,7 @@ mod tests {
             let minus = map(d);
             for row in 0..3 {
                 let fd = (plus[row] - minus[row]) / (2.0 * eps);
-                worst = worst.max((fd - j.0[(row, col)]).abs() / (1.0 + j.0[(row, col)].abs()));
+                worst = worst.max((fd - j.map[(row, col)]).abs() / (1.0 + j.map[(row, col)].abs()));
             }
         }
         worst
@@ -520,5 +594,95 @@ mod tests {
         // The clutch's boundary state is free at ω = 3: its locks add saltation matrices.
         let e = jacobian_error(Model::Clutch, 3.0);
         assert!(e < 1e-6, "clutch: off by {e:e}");
+    }
+
+    /// The recorded gradients of a period's integrals and of u2's drift (what
+    /// `Integrator::corrected` applies) against central differences of the period itself,
+    /// on the orbit and away from it, for the paper's values, a stiff coupling and a
+    /// resisting load; and none for the clutch, whose lock is a jump.
+    #[test]
+    fn the_recorded_gradients_are_the_periods_derivatives() {
+        let s = Settings {
+            method: crate::model::settings::Method::Exact,
+            ..Settings::default()
+        };
+        let stiff = Params {
+            lambda: 1e6,
+            ..paper()
+        };
+        let resisting = Params {
+            f2: -0.001,
+            ..paper()
+        };
+        // The stiff coupling's relative velocity is some 1e-7 where it acts: a difference
+        // step larger than that would straddle the switch at the period's start.
+        let cases = [
+            ("paper", paper(), 1e-6),
+            ("λ = 1e6", stiff, 1e-8),
+            ("f2 < 0", resisting, 1e-6),
+        ];
+        for (name, params, eps) in cases {
+            for omega in [0.3, 1.0, 2.2] {
+                let exact = Exact::new(&params, omega, &s).unwrap();
+                let mut x = exact.initial();
+                // After two periods the start is well off the orbit; after forty, on it.
+                for periods in [2, 40] {
+                    for _ in 0..periods {
+                        exact.period(&mut x, &mut Integrals::default(), None);
+                    }
+                    let mut j = Jacobian::default();
+                    j.want_gradients();
+                    exact.period(&mut x.clone(), &mut Integrals::default(), Some(&mut j));
+                    let period = |d: [f64; 3]| {
+                        let mut y = exact.start(Point {
+                            t: x.t,
+                            u1: x.u1 + d[0],
+                            u2: x.u2,
+                            v1: x.v1 + d[1],
+                            v2: x.v2 + d[2],
+                        });
+                        let mut sums = Integrals::default();
+                        exact.period(&mut y, &mut sums, None);
+                        let i = [sums.v1_sin, sums.v1_sq, sums.v2_sq, sums.w_sq_engaged];
+                        [i[0], i[1], i[2], i[3], sums.engaged_time, y.u2 - x.u2]
+                    };
+                    for col in 0..3 {
+                        let mut d = [0.0; 3];
+                        d[col] = eps;
+                        let plus = period(d);
+                        d[col] = -eps;
+                        let minus = period(d);
+                        let mut shift = [0.0; 3];
+                        shift[col] = 1.0;
+                        let (sums, drift) = exact.corrected(&j, shift).unwrap();
+                        let recorded = [
+                            sums.v1_sin,
+                            sums.v1_sq,
+                            sums.v2_sq,
+                            sums.w_sq_engaged,
+                            sums.engaged_time,
+                            drift,
+                        ];
+                        for (k, r) in recorded.into_iter().enumerate() {
+                            let fd = (plus[k] - minus[k]) / (2.0 * eps);
+                            let e = (fd - r).abs() / (1.0 + r.abs());
+                            assert!(
+                                e < 1e-5,
+                                "{name}, ω = {omega}, {periods} periods, output {k} along {col}: \
+                                 recorded {r:e}, differences {fd:e}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        let clutch = Settings {
+            model: Model::Clutch,
+            ..s
+        };
+        let exact = Exact::new(&paper(), 1.0, &clutch).unwrap();
+        let mut j = Jacobian::default();
+        j.want_gradients();
+        assert!(exact.corrected(&j, [1.0; 3]).is_none());
     }
 }

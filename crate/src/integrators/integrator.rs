@@ -25,6 +25,11 @@ pub(crate) struct Point {
 pub(crate) trait Record: Default {
     /// Forgets the previous period's record.
     fn clear(&mut self);
+
+    /// Asks the next period to record what [`Integrator::corrected`] needs, where the
+    /// integrator can: it costs a good part of a period, so only for a period that may end
+    /// the search.
+    fn want_gradients(&mut self) {}
 }
 
 /// Integrators whose Newton jump needs no record of the period.
@@ -117,6 +122,16 @@ pub(crate) trait Integrator {
     /// Jumps from `after` (reached from `before` over one period, recorded in `record`) to the
     /// fixed point of the period map, or says why not.
     fn jump(&self, before: &Self::State, after: &mut Self::State, record: &Self::Record) -> Jump;
+
+    /// How the period recorded in `record` would change, to first order, had it started
+    /// `shift` away in (u1, v1, v2): the change of its integrals (steps, switches and all
+    /// else that is not an integral left zero) and of u2's drift over it, or `None` where the
+    /// record holds no gradients (see `analysis::steady`, which takes the periodic orbit's
+    /// characteristics so from the period a Newton step ends on, sparing the period that
+    /// would otherwise confirm it).
+    fn corrected(&self, _record: &Self::Record, _shift: [f64; 3]) -> Option<(Integrals, f64)> {
+        None
+    }
 
     /// The state at t = 0 from the parameters' initial conditions (eq. 14).
     fn initial(&self) -> Self::State {

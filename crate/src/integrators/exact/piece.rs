@@ -382,9 +382,32 @@ impl<'m> Piece<'m> {
     }
 
     /// The integrals of the characteristics over [0, τ]: ∫v1·sin ωt, ∫v1², ∫v2², ∫w², given
-    /// e^{ντ} for every node (`Mode::exps`).
-    pub(crate) fn integrals(&self, tau: f64, omega: f64, exps: &[C64; MAX_NODES]) -> [f64; 4] {
+    /// e^{ντ} for every node (`Mode::exps`); with `gradient`, also each one's gradient with
+    /// respect to the piece's starting (u1, v1, v2).
+    ///
+    /// How the gradient is had cheaply: each integral is a form in the output's coefficients
+    /// c (linear for ∫v1·sin, quadratic for the others), and the coefficients move with the
+    /// mode's coordinates q by the responses r_q. So δI = Re Σₜ Mₜ·δcₜ with Mₜ the form's
+    /// weights (for a quadratic form Σ wₛₜcₛcₜPₛₜ, Mₛ gathers wₛₜPₛₜcₜ and Mₜ wₛₜPₛₜcₛ),
+    /// gathered once from the integrals of the basis this function computes anyway; then
+    /// ∂I/∂q = Re Σₜ Mₜ·r_q,ₜ, and the state's rows take it to (u1, v1, v2).
+    pub(crate) fn integrals(
+        &self,
+        tau: f64,
+        omega: f64,
+        exps: &[C64; MAX_NODES],
+        gradient: Option<&mut [[f64; 3]; 4]>,
+    ) -> [f64; 4] {
         let mode = self.mode;
+        let wanted = gradient.is_some();
+        // The forms' weights, ∫v1·sin's, then ∫v1²'s, ∫v2²'s and ∫w²'s, each over the basis:
+        // only where the gradient is wanted (the other periods need not zero them).
+        let n = mode.basis.len();
+        let mut weights = if wanted {
+            vec![ZERO; 4 * n]
+        } else {
+            Vec::new()
+        };
         let nodes = &mode.nodes;
         let nu = |t: usize| nodes.get(mode.basis[t].0);
         let power = |t: usize| mode.basis[t].1;
@@ -397,12 +420,15 @@ impl<'m> Piece<'m> {
         let mut v1_sin = 0.0;
         for &t in &mode.v1_terms {
             let c = self.out(V1)[t];
-            if c == ZERO {
+            if c == ZERO && !wanted {
                 continue;
             }
             let e = exps[mode.basis[t].0];
             let plus = power_integral(power(t), nu(t) + iw, tau, e * rotation);
             v1_sin += 2.0 * (c * (up * plus)).re;
+            if wanted {
+                weights[t] = 2.0 * up * plus;
+            }
         }
         // The quadratic integrals share the integrals of the basis' pairwise products; only
         // the pairs the velocities use take part (`Mode::pairs`, one of each conjugate
@@ -424,26 +450,63 @@ impl<'m> Piece<'m> {
             for (acc, p) in sq.iter_mut().zip(products) {
                 *acc += (p * pair).re;
             }
+            if wanted {
+                for (i, &o) in outputs.iter().enumerate() {
+                    let c = self.out(o);
+                    let form = &mut weights[(i + 1) * n..(i + 2) * n];
+                    form[s] += pair * c[t];
+                    form[t] += pair * c[s];
+                }
+            }
+        }
+        if let Some(g) = gradient {
+            let forms = [V1, V1, V2, W];
+            for (i, (g, &o)) in g.iter_mut().zip(&forms).enumerate() {
+                if i == 3 && mode.kind != Kind::Engaged {
+                    continue;
+                }
+                for (slot, (row, _, _)) in mode.coordinates.iter().enumerate() {
+                    let response = &mode.response[(o, slot)];
+                    let form = &weights[i * n..(i + 1) * n];
+                    let by_q: f64 = form.iter().zip(response).map(|(m, r)| (m * r).re).sum();
+                    if by_q == 0.0 {
+                        continue;
+                    }
+                    for (gx, &x) in g.iter_mut().zip(&[0usize, 2, 3]) {
+                        *gx += by_q * row[x];
+                    }
+                }
+            }
         }
         [v1_sin, sq[0], sq[1], sq[2]]
+    }
+
+    /// ∂o(τ)/∂(u1, v1, v2)(0) for output `o`, where the basis is `basis` (from
+    /// [`Piece::basis_at`] at τ); u2(0) moves u2(τ) alone, one for one.
+    pub(crate) fn sensitivity(&self, o: usize, basis: &[C64; MAX_TERMS]) -> [f64; 3] {
+        let mut gradient = [0.0; 3];
+        for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
+            let h = self.dot(&self.mode.response[(o, slot)], basis);
+            if h == 0.0 {
+                continue;
+            }
+            for (col, x) in [0usize, 2, 3].into_iter().enumerate() {
+                gradient[col] += h * row[x];
+            }
+        }
+        gradient
+    }
+
+    /// The switching function's slope at σ, given e^{νσ} for every node.
+    pub(crate) fn switching_slope(&self, sigma: f64, exps: &[C64; MAX_NODES]) -> f64 {
+        self.switching_at(sigma, exps).1
     }
 
     /// ∂(u1, v1, v2)(τ)/∂(u1, v1, v2)(0), the piece's transition matrix, where the basis is
     /// `basis` (from [`Piece::basis_at`] at τ).
     pub(crate) fn jacobian_from(&self, basis: &[C64; MAX_TERMS]) -> Matrix3<f64> {
-        let mut j = Matrix3::zeros();
-        for (r, o) in [U1, V1, V2].into_iter().enumerate() {
-            for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
-                let h = self.dot(&self.mode.response[(o, slot)], basis);
-                if h == 0.0 {
-                    continue;
-                }
-                for (col, x) in [0usize, 2, 3].into_iter().enumerate() {
-                    j[(r, col)] += h * row[x];
-                }
-            }
-        }
-        j
+        let rows = [U1, V1, V2].map(|o| self.sensitivity(o, basis));
+        Matrix3::from_fn(|r, c| rows[r][c])
     }
 }
 
@@ -701,8 +764,8 @@ mod tests {
                         let (ga, gb) = (a.switching(sigma), b.switching(sigma));
                         assert!((ga.0 - gb.0).abs() <= 1e-12 * (1.0 + gb.0.abs()));
                         let (ia, ib) = (
-                            a.integrals(sigma, omega, &a.mode.exps(sigma)),
-                            b.integrals(sigma, omega, &b.mode.exps(sigma)),
+                            a.integrals(sigma, omega, &a.mode.exps(sigma), None),
+                            b.integrals(sigma, omega, &b.mode.exps(sigma), None),
                         );
                         for i in 0..4 {
                             assert!(

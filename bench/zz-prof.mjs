@@ -1,0 +1,12 @@
+import { readFileSync } from 'node:fs';
+import { baselineSweep, PAPER, sweep120 } from './baseline.js';
+const pkg = process.argv[2];
+const settings = JSON.parse(process.argv[3]);
+const n = Number(process.argv[4] ?? 200);
+const mod = await import(pkg + '/vibromotor.js');
+mod.initSync({ module: readFileSync(pkg + '/vibromotor_bg.wasm') });
+const omegas = sweep120();
+for (let i = 0; i < 20; i++) mod.sweep_packed(PAPER, settings, omegas);
+const t0 = performance.now();
+for (let i = 0; i < n; i++) mod.sweep_packed(PAPER, settings, omegas);
+console.log(((performance.now() - t0) / n).toFixed(3), 'ms/sweep');
