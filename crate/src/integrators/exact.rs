@@ -134,13 +134,11 @@ impl Exact {
             }
             None => 1,
         };
-        let mut coupled = match settings.model {
+        let coupled = match settings.model {
             Model::Penalty => modes::engaged(params, omega)?,
             Model::Clutch => modes::locked(params, omega)?,
         };
-        let mut free = modes::free(params, omega)?;
-        free.note_switch_of_w();
-        coupled.note_switch_of_w();
+        let free = modes::free(params, omega)?;
         // The switch search samples every `scan` of a period: at an ω so small that a period
         // needs more samples than Newmark may take steps (2π/ω overflows at ω ≈ 1e-308), one
         // period would never end, and the step budget is only checked between periods.

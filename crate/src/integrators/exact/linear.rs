@@ -206,18 +206,23 @@ pub(crate) fn build(
         .max(params.n1);
     let scan = (0.5 / fastest).min(period / 16.0);
     let half = super::mode::half_terms(&conj);
-    Some(Mode {
-        kind,
-        nodes,
-        basis,
-        conj,
-        response,
-        coordinates,
-        v1_terms,
-        pairs,
-        conj_node,
-        half,
-        scan,
-        switch_of_w: None,
-    })
+    Some(
+        Mode {
+            kind,
+            nodes,
+            basis,
+            conj,
+            response,
+            coordinates,
+            v1_terms,
+            pairs,
+            conj_node,
+            half,
+            scan,
+            switch_of_w: None,
+            restart: Vec::new(),
+            restart_sources: Vec::new(),
+        }
+        .prepared(),
+    )
 }

@@ -71,8 +71,30 @@ pub(crate) struct Mode {
     /// s where the switching function's response is s times w's, term by term and to the bit
     /// (the free mode's is −w, the penalty's engaged mode's w), so that `Piece::restart` takes
     /// its coefficients from w's instead of computing them a second time; `None` where it is
-    /// not, or not looked at (see [`Mode::note_switch_of_w`]).
+    /// not, or not looked at (see [`Mode::prepared`]).
     pub(crate) switch_of_w: Option<f64>,
+    /// What `Piece::restart` computes, coefficient by coefficient, its zeros left out (see
+    /// [`Restart`]); and the coordinates' responses the entries take in turn.
+    pub(crate) restart: Vec<Restart>,
+    pub(crate) restart_sources: Vec<(usize, C64)>,
+}
+
+/// One coefficient of one output as a piece's start makes it: the constant source's
+/// response, plus each coordinate's response times the coordinate (the next `sources` of
+/// `Mode::restart_sources`), and the harmonic source's response times Z/2 with its conjugate
+/// added to the conjugate term.
+///
+/// Why a list: most responses are zero (mass 1's outputs never see mass 2's coordinate, the
+/// load reaches only some terms), and the piece starts three times a period; the list holds
+/// the nonzero ones in the order the dense sums took them, so that the sums are the same.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Restart {
+    /// The coefficient's place (output × basis length + term) and its conjugate term's.
+    pub(crate) at: usize,
+    pub(crate) conj_at: usize,
+    pub(crate) constant: C64,
+    pub(crate) harmonic: C64,
+    pub(crate) sources: usize,
 }
 
 /// Each output's coefficients over a mode's basis for each source slot, in one block:
@@ -208,10 +230,11 @@ pub(crate) fn quadratic_terms(
 }
 
 impl Mode {
-    /// Looks whether the switching function's response is ±w's exactly, for
-    /// [`Mode::switch_of_w`]. Called once a mode is complete (the engaged mode of λ = 0
-    /// copies w's response over the free mode's after it is built).
-    pub(crate) fn note_switch_of_w(&mut self) {
+    /// The mode made ready for its pieces, once its responses are final (the engaged mode of
+    /// λ = 0 copies w's response over the free mode's after it is built): whether the
+    /// switching function's response is ±w's exactly ([`Mode::switch_of_w`]), and the list
+    /// of what a piece's start computes ([`Restart`]).
+    pub(crate) fn prepared(mut self) -> Self {
         let r = &self.response;
         self.switch_of_w = [1.0, -1.0].into_iter().find(|&s| {
             (0..SOURCES).all(|slot| {
@@ -221,6 +244,33 @@ impl Mode {
                     .all(|(g, w)| *g == *w * s)
             })
         });
+        let n = self.basis.len();
+        let (mut restart, mut sources) = (Vec::new(), Vec::new());
+        for o in 0..OUTPUTS {
+            if o == G && self.switch_of_w.is_some() {
+                continue;
+            }
+            for t in 0..n {
+                let before = sources.len();
+                sources.extend(
+                    (0..HARM)
+                        .map(|slot| (slot, r[(o, slot)][t]))
+                        .filter(|(_, c)| *c != ZERO),
+                );
+                let entry = Restart {
+                    at: o * n + t,
+                    conj_at: o * n + self.conj[t],
+                    constant: r[(o, CONST)][t],
+                    harmonic: r[(o, HARM)][t],
+                    sources: sources.len() - before,
+                };
+                if entry.sources > 0 || entry.constant != ZERO || entry.harmonic != ZERO {
+                    restart.push(entry);
+                }
+            }
+        }
+        (self.restart, self.restart_sources) = (restart, sources);
+        self
     }
 
     /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.

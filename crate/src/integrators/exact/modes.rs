@@ -318,7 +318,10 @@ impl Builder {
             half,
             scan,
             switch_of_w: None,
-        })
+            restart: Vec::new(),
+            restart_sources: Vec::new(),
+        }
+        .prepared())
     }
 }
 
@@ -487,7 +490,7 @@ pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
         let mut mode = free(p, omega)?;
         mode.kind = Kind::Engaged;
         mode.response.copy_output(W, G);
-        return Ok(mode);
+        return Ok(mode.prepared());
     }
     let f = Deflation::new(p, omega)?;
     let m = 1.0 + p.mu;

@@ -4,9 +4,7 @@
 use nalgebra::Matrix3;
 
 use super::expoly::{cexp, integral_of_exp, C64};
-use super::mode::{
-    Kind, Mode, CONST, G, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U1, U2, V1, V2, W,
-};
+use super::mode::{Kind, Mode, G, MAX_NODES, MAX_TERMS, OUTPUTS, U1, U2, V1, V2, W};
 
 /// The most bisection or Newton iterations spent on one root.
 const MAX_ROOT_ITERATIONS: u64 = 100;
@@ -81,21 +79,20 @@ impl<'m> Piece<'m> {
         self.coefficients.clear();
         self.coefficients.resize(OUTPUTS * n, ZERO);
         let outputs = &mut self.coefficients[..];
-        for (o, e) in outputs.chunks_exact_mut(n.max(1)).enumerate() {
-            if o == G && mode.switch_of_w.is_some() {
-                continue;
+        // Re(Z·h(σ)) = (Z·h + conj(Z·h))/2: the harmonic part and its conjugate. (Halving Z
+        // first is exact, so Z/2 times h is (Z·h)/2 to the bit.)
+        let half_z = z * 0.5;
+        let mut sources = mode.restart_sources.iter();
+        for entry in &mode.restart {
+            let mut v = entry.constant;
+            for &(j, r) in sources.by_ref().take(entry.sources) {
+                v += r * q[j];
             }
-            let r: [&[C64]; SOURCES] = std::array::from_fn(|slot| &mode.response[(o, slot)]);
-            for t in 0..n {
-                let mut v = r[CONST][t];
-                for (j, qj) in q.iter().enumerate() {
-                    v += r[j][t] * *qj;
-                }
-                e[t] += v;
-                // Re(Z·h(σ)) = (Z·h + conj(Z·h))/2: the harmonic part and its conjugate.
-                let h = r[HARM][t] * z * 0.5;
-                e[t] += h;
-                e[mode.conj[t]] += h.conj();
+            outputs[entry.at] += v;
+            if entry.harmonic != ZERO {
+                let h = entry.harmonic * half_z;
+                outputs[entry.at] += h;
+                outputs[entry.conj_at] += h.conj();
             }
         }
         if let Some(sign) = mode.switch_of_w {
@@ -486,6 +483,10 @@ impl<'m> Piece<'m> {
     pub(crate) fn sensitivity(&self, o: usize, basis: &[C64; MAX_TERMS]) -> [f64; 3] {
         let mut gradient = [0.0; 3];
         for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
+            // A coordinate that reads none of u1, v1, v2 (u2's) adds nothing here.
+            if row[0] == 0.0 && row[2] == 0.0 && row[3] == 0.0 {
+                continue;
+            }
             let h = self.dot(&self.mode.response[(o, slot)], basis);
             if h == 0.0 {
                 continue;
