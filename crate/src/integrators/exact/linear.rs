@@ -222,6 +222,8 @@ pub(crate) fn build(
             switch_of_w: None,
             restart: Vec::new(),
             restart_sources: Vec::new(),
+            sensitivity_terms: Vec::new(),
+            sensitivity_ranges: Default::default(),
         }
         .prepared(),
     )

@@ -77,6 +77,12 @@ pub(crate) struct Mode {
     /// [`Restart`]); and the coordinates' responses the entries take in turn.
     pub(crate) restart: Vec<Restart>,
     pub(crate) restart_sources: Vec<(usize, C64)>,
+    /// For `Piece::sensitivity`: each output's response to each coordinate that reads u1, v1
+    /// or v2, over the terms of `half` where it is not zero, with the term's weight taken in
+    /// (1 or 2, so no bit changes); `sensitivity_ranges[o][slot]` is where it lies in
+    /// `sensitivity_terms`.
+    pub(crate) sensitivity_terms: Vec<(usize, C64)>,
+    pub(crate) sensitivity_ranges: [[(usize, usize); HARM]; OUTPUTS],
 }
 
 /// One coefficient of one output as a piece's start makes it: the constant source's
@@ -245,7 +251,10 @@ impl Mode {
             })
         });
         let n = self.basis.len();
-        let (mut restart, mut sources) = (Vec::new(), Vec::new());
+        // Sized for the densest case at once: growing them a push at a time reallocated
+        // each several times, for every mode a sweep builds.
+        let mut restart = Vec::with_capacity(OUTPUTS * n);
+        let mut sources = Vec::with_capacity(OUTPUTS * n * HARM);
         for o in 0..OUTPUTS {
             if o == G && self.switch_of_w.is_some() {
                 continue;
@@ -270,6 +279,23 @@ impl Mode {
             }
         }
         (self.restart, self.restart_sources) = (restart, sources);
+        let mut terms = Vec::with_capacity(OUTPUTS * HARM * self.half.len());
+        for o in 0..OUTPUTS {
+            for (slot, (row, _, _)) in self.coordinates.iter().enumerate() {
+                let start = terms.len();
+                if row[0] != 0.0 || row[2] != 0.0 || row[3] != 0.0 {
+                    let response = &self.response[(o, slot)];
+                    terms.extend(
+                        self.half
+                            .iter()
+                            .filter(|&&(t, _)| response[t] != ZERO)
+                            .map(|&(t, w)| (t, response[t] * w)),
+                    );
+                }
+                self.sensitivity_ranges[o][slot] = (start, terms.len());
+            }
+        }
+        self.sensitivity_terms = terms;
         self
     }
 

@@ -320,6 +320,8 @@ impl Builder {
             switch_of_w: None,
             restart: Vec::new(),
             restart_sources: Vec::new(),
+            sensitivity_terms: Vec::new(),
+            sensitivity_ranges: Default::default(),
         }
         .prepared())
     }

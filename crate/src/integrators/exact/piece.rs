@@ -482,12 +482,16 @@ impl<'m> Piece<'m> {
     /// [`Piece::basis_at`] at τ); u2(0) moves u2(τ) alone, one for one.
     pub(crate) fn sensitivity(&self, o: usize, basis: &[C64; MAX_TERMS]) -> [f64; 3] {
         let mut gradient = [0.0; 3];
-        for (slot, (row, _, _)) in self.mode.coordinates.iter().enumerate() {
-            // A coordinate that reads none of u1, v1, v2 (u2's) adds nothing here.
-            if row[0] == 0.0 && row[2] == 0.0 && row[3] == 0.0 {
-                continue;
-            }
-            let h = self.dot(&self.mode.response[(o, slot)], basis);
+        let mode = self.mode;
+        for (slot, (row, _, _)) in mode.coordinates.iter().enumerate() {
+            // Re Σ w·cₜbₜ over the response's nonzero terms (`Mode::sensitivity_terms`; a
+            // coordinate that reads none of u1, v1, v2, u2's, has none).
+            let (start, end) = mode.sensitivity_ranges[o][slot];
+            let h = mode.sensitivity_terms[start..end]
+                .iter()
+                .fold(0.0, |acc, &(t, c)| {
+                    acc + (c.re * basis[t].re - c.im * basis[t].im)
+                });
             if h == 0.0 {
                 continue;
             }
