@@ -77,10 +77,10 @@ pub(crate) struct Mode {
     /// [`Restart`]); and the coordinates' responses the entries take in turn.
     pub(crate) restart: Vec<Restart>,
     pub(crate) restart_sources: Vec<(usize, C64)>,
-    /// For `Piece::sensitivity`: each output's response to each coordinate that reads u1, v1
-    /// or v2, over the terms of `half` where it is not zero, with the term's weight taken in
-    /// (1 or 2, so no bit changes); `sensitivity_ranges[o][slot]` is where it lies in
-    /// `sensitivity_terms`.
+    /// For `Piece::sensitivity`: each output's response (but w's, never asked for) to each
+    /// coordinate that reads u1, v1 or v2, over the terms of `half` where it is not zero,
+    /// with the term's weight taken in (1 or 2, so no bit changes);
+    /// `sensitivity_ranges[o][slot]` is where it lies in `sensitivity_terms`.
     pub(crate) sensitivity_terms: Vec<(usize, C64)>,
     pub(crate) sensitivity_ranges: [[(usize, usize); HARM]; OUTPUTS],
 }
@@ -251,6 +251,9 @@ impl Mode {
             })
         });
         let n = self.basis.len();
+        // One output's responses to every source, slot after slot (`Response`'s layout),
+        // read straight from the block: this runs twice for every ω a sweep visits.
+        let block = |o: usize| &r.data[o * SOURCES * n..(o + 1) * SOURCES * n];
         // Sized for the densest case at once: growing them a push at a time reallocated
         // each several times, for every mode a sweep builds.
         let mut restart = Vec::with_capacity(OUTPUTS * n);
@@ -259,18 +262,20 @@ impl Mode {
             if o == G && self.switch_of_w.is_some() {
                 continue;
             }
+            let b = block(o);
             for t in 0..n {
                 let before = sources.len();
-                sources.extend(
-                    (0..HARM)
-                        .map(|slot| (slot, r[(o, slot)][t]))
-                        .filter(|(_, c)| *c != ZERO),
-                );
+                for slot in 0..HARM {
+                    let c = b[slot * n + t];
+                    if c != ZERO {
+                        sources.push((slot, c));
+                    }
+                }
                 let entry = Restart {
                     at: o * n + t,
                     conj_at: o * n + self.conj[t],
-                    constant: r[(o, CONST)][t],
-                    harmonic: r[(o, HARM)][t],
+                    constant: b[CONST * n + t],
+                    harmonic: b[HARM * n + t],
                     sources: sources.len() - before,
                 };
                 if entry.sources > 0 || entry.constant != ZERO || entry.harmonic != ZERO {
@@ -280,17 +285,18 @@ impl Mode {
         }
         (self.restart, self.restart_sources) = (restart, sources);
         let mut terms = Vec::with_capacity(OUTPUTS * HARM * self.half.len());
-        for o in 0..OUTPUTS {
+        // w's sensitivity is never asked for (the switching function's stands for it).
+        for o in [U1, U2, V1, V2, G] {
+            let b = block(o);
             for (slot, (row, _, _)) in self.coordinates.iter().enumerate() {
                 let start = terms.len();
                 if row[0] != 0.0 || row[2] != 0.0 || row[3] != 0.0 {
-                    let response = &self.response[(o, slot)];
-                    terms.extend(
-                        self.half
-                            .iter()
-                            .filter(|&&(t, _)| response[t] != ZERO)
-                            .map(|&(t, w)| (t, response[t] * w)),
-                    );
+                    for &(t, w) in &self.half {
+                        let c = b[slot * n + t];
+                        if c != ZERO {
+                            terms.push((t, c * w));
+                        }
+                    }
                 }
                 self.sensitivity_ranges[o][slot] = (start, terms.len());
             }
