@@ -246,3 +246,32 @@ fn the_corrected_period_is_the_orbit_plain_periods_reach() {
         }
     }
 }
+
+/// A period the search leaves its integrals out of (it could not end the search by its
+/// correction) that ends it all the same, at the period limit, is integrated again with them:
+/// its characteristics are those of a period, not zeros. (Here the third period from the
+/// initial conditions, between two Newton steps far from the orbit.)
+#[test]
+fn a_period_that_skipped_its_integrals_is_integrated_again_where_it_ends_the_search() {
+    for max_periods in [2, 3] {
+        let s = Settings {
+            method: Method::Exact,
+            max_periods,
+            ..Settings::default()
+        };
+        let c = characteristics(&paper(), 1.0, &s).unwrap();
+        assert!(!c.converged && c.periods == max_periods, "{c:?}");
+        for (what, x) in [
+            ("A_v", c.a_v),
+            ("h1's dissipation", c.dissipated_h1),
+            ("h2's dissipation", c.dissipated_h2),
+            ("λ's dissipation", c.dissipated_coupling),
+            ("engaged fraction", c.engaged_fraction),
+        ] {
+            assert!(
+                x.is_finite() && x > 0.0,
+                "{max_periods} periods: {what} {x:e}"
+            );
+        }
+    }
+}

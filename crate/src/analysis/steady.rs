@@ -98,6 +98,8 @@ pub(crate) fn solve<I: Integrator>(
     let (mut last_step, mut step_before, mut jumped_by) = (None, None, None);
     // The state a jump started from, kept until the period after it confirms the jump.
     let mut pre_jump: Option<I::State> = None;
+    // The integrals of the last period that computed them (see `skip_integrals` below).
+    let mut scale: Option<Integrals> = None;
     // Periods integrated only to build a Jacobian count as periods done, and every step taken
     // (substeps included) as work: the budget bounds the work, not only the whole steps.
     let mut extra = 0u32;
@@ -108,13 +110,29 @@ pub(crate) fn solve<I: Integrator>(
         let before = state;
         let mut sums = Integrals::default();
         record.clear();
-        if may_settle_by_correction(last_step, step_before) {
+        let candidate = may_settle_by_correction(last_step, step_before);
+        if candidate {
             record.want_gradients();
         }
+        // A period the search cannot end on by its correction needs its integrals only as the
+        // scale of its change, and the last period's serve; where the integrator can leave
+        // them out, it does (should the period end the search all the same, it is integrated
+        // again with them, below).
+        let skipped = accelerate && !candidate && scale.is_some() && record.skip_integrals();
         integrator.period(&mut state, &mut sums, accelerate.then_some(&mut record));
         work += sums.steps;
+        if !skipped {
+            scale = Some(sums);
+        }
+        let scale_sums = scale.unwrap_or(sums);
         let (from, to) = (integrator.point(&before), integrator.point(&state));
-        let change = relative_change(periodic_part(from), periodic_part(to), &sums, period, omega);
+        let change = relative_change(
+            periodic_part(from),
+            periodic_part(to),
+            &scale_sums,
+            period,
+            omega,
+        );
         // The Newton step from the period's start, where it may decide convergence: only
         // from a record of the period, and where the jump is made (same mode at both ends).
         // The probe is kept: the jump below, from the same state and record, is this one.
@@ -126,13 +144,13 @@ pub(crate) fn solve<I: Integrator>(
             Some((Jump::Done { .. }, probe)) => Some(relative_change(
                 periodic_part(from),
                 periodic_part(integrator.point(&probe)),
-                &sums,
+                &scale_sums,
                 period,
                 omega,
             )),
             _ => None,
         };
-        if let (Some((Jump::Done { .. }, probe)), Some(step)) = (&probe, step) {
+        if let (Some((Jump::Done { .. }, probe)), Some(step), false) = (&probe, step, skipped) {
             let steps = (step, last_step);
             if let Some(mut c) = orbit_from(integrator, &record, &sums, (from, to), probe, steps) {
                 c.periods = k + extra;
@@ -145,6 +163,13 @@ pub(crate) fn solve<I: Integrator>(
         // A fixed number of periods (the paper's way) is integrated in full, converged or not.
         let done = converged && settings.periods.is_none();
         if done || k == max_periods || out_of_work || !change.is_finite() {
+            if skipped {
+                // The period left its integrals out: integrate it again, as it was, with
+                // them (its motion is the same to the bit without a record).
+                (state, sums) = (before, Integrals::default());
+                integrator.period(&mut state, &mut sums, None);
+                work += sums.steps;
+            }
             // A dt-free integrator reports no time step (NaN) and no steps per period.
             let (dt, per_period) = match integrator.time_step() {
                 Some(dt) => (dt, n),
@@ -220,7 +245,7 @@ pub(crate) fn solve<I: Integrator>(
                         if plausible_jump(
                             &periodic_part(integrator.point(&origin)),
                             &periodic_part(integrator.point(&state)),
-                            &sums,
+                            &scale_sums,
                             period,
                             omega,
                         ) {

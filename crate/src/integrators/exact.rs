@@ -84,6 +84,8 @@ pub(crate) struct Jacobian {
     drift: [f64; 3],
     /// Whether the gradients are recorded (see [`Record::want_gradients`]).
     gradients: bool,
+    /// Whether the integrals are left out (see [`Record::skip_integrals`]).
+    skip_integrals: bool,
 }
 
 impl Default for Jacobian {
@@ -93,6 +95,7 @@ impl Default for Jacobian {
             integrals: [[0.0; 3]; 5],
             drift: [0.0; 3],
             gradients: false,
+            skip_integrals: false,
         }
     }
 }
@@ -104,6 +107,12 @@ impl Record for Jacobian {
 
     fn want_gradients(&mut self) {
         self.gradients = true;
+    }
+
+    fn skip_integrals(&mut self) -> bool {
+        // Some 20 % of a period: the pairs of terms' integrals and the load's.
+        self.skip_integrals = true;
+        true
     }
 }
 
@@ -267,16 +276,18 @@ impl Exact {
             };
             let mut gradient = [[0.0; 3]; 4];
             let wanted = gradients && jacobian.as_ref().is_some_and(|j| j.gradients);
-            let [v1_sin, v1_sq, v2_sq, w_sq] =
-                piece.integrals(tau, self.omega, &exps, wanted.then_some(&mut gradient));
-            sums.v1_sin += v1_sin;
-            sums.v1_sq += v1_sq;
-            sums.v2_sq += v2_sq;
-            if mode.kind == Kind::Engaged {
-                sums.w_sq_engaged += w_sq;
-            }
-            if mode.kind != Kind::Free {
-                sums.engaged_time += tau;
+            if !jacobian.as_ref().is_some_and(|j| j.skip_integrals) {
+                let [v1_sin, v1_sq, v2_sq, w_sq] =
+                    piece.integrals(tau, self.omega, &exps, wanted.then_some(&mut gradient));
+                sums.v1_sin += v1_sin;
+                sums.v1_sq += v1_sq;
+                sums.v2_sq += v2_sq;
+                if mode.kind == Kind::Engaged {
+                    sums.w_sq_engaged += w_sq;
+                }
+                if mode.kind != Kind::Free {
+                    sums.engaged_time += tau;
+                }
             }
             let basis = piece.basis_at(tau, &exps);
             if let Some(j) = jacobian.as_deref_mut() {

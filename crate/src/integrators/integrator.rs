@@ -30,6 +30,14 @@ pub(crate) trait Record: Default {
     /// integrator can: it costs a good part of a period, so only for a period that may end
     /// the search.
     fn want_gradients(&mut self) {}
+
+    /// Asks the next period to leave its integrals out (a period the search will not end on
+    /// needs them only as the scale of its change, which an earlier period's serve), and says
+    /// whether it will: only an integrator whose integrals are a good part of a period's cost
+    /// and cost nothing of its motion does.
+    fn skip_integrals(&mut self) -> bool {
+        false
+    }
 }
 
 /// Integrators whose Newton jump needs no record of the period.
