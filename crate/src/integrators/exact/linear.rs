@@ -75,9 +75,12 @@ pub(crate) fn build(
     all[..d].copy_from_slice(lambda);
     all[d..d + 3].copy_from_slice(&[iw, -iw, ZERO]);
     let all = &all[..d + 3];
+    // Squared distances against the squared gap: the same test without a square root (a
+    // hypot) for each of the fifteen pairs, for every mode a sweep builds.
+    let gap = GAP / period;
     for (i, x) in all.iter().enumerate() {
         for y in &all[i + 1..] {
-            if (x - y).norm() * period < GAP {
+            if (x - y).norm_sqr() < gap * gap {
                 return None;
             }
         }
