@@ -78,7 +78,7 @@ async function main() {
   const bad = await rejection(pool.run({ params: { mu: -1 }, omegas }).promise);
   check(bad?.message === 'mu must be > 0, got -1', `bad μ: "${bad?.message}"`);
   const wrong = await rejection(pool.run({ params: { mu: 'x' }, omegas }).promise);
-  check(/^invalid params: /.test(wrong?.message ?? ''), `a string for μ: "${wrong?.message}"`);
+  check(wrong?.message === 'mu must be a number, got "x"', `a string for μ: "${wrong?.message}"`);
   const badOmega = await rejection(pool.run({ omegas: [1, -2] }).promise);
   check(badOmega?.message === 'omega must be > 0, got -2', `bad ω: "${badOmega?.message}"`);
   const empty = await pool.run({ omegas: new Float64Array(0) }).promise;
