@@ -192,20 +192,14 @@ fn the_corrected_period_is_the_orbit_plain_periods_reach() {
         accelerate: false,
         ..Settings::default()
     };
-    let stiff = Params {
-        lambda: 1e6,
-        ..paper()
-    };
-    let resisting = Params {
-        f2: -0.001,
-        ..paper()
-    };
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-11 * a.abs().max(b.abs());
-    for (name, p) in [
-        ("paper", paper()),
-        ("λ = 1e6", stiff),
-        ("f2 < 0", resisting),
-    ] {
+    // The lightly damped sets take plain periods by the thousand: these three suffice.
+    let sets = std::iter::once(("paper", paper())).chain(
+        vibromotor::known::sensible()
+            .into_iter()
+            .filter(|(name, _)| ["stiff coupling", "resisting load"].contains(name)),
+    );
+    for (name, p) in sets {
         for omega in [0.3, 1.0, 2.2] {
             let fast = exact(&p, omega, Model::Penalty);
             let slow = characteristics(&p, omega, &plain).unwrap();

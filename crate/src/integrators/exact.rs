@@ -508,6 +508,17 @@ mod tests {
     use super::*;
     use crate::known::paper;
 
+    /// The state `x` moved by `d` in (u1, v1, v2), its mode worked out afresh.
+    fn shifted(exact: &Exact, x: &ExactState, d: [f64; 3]) -> ExactState {
+        exact.start(Point {
+            t: x.t,
+            u1: x.u1 + d[0],
+            u2: x.u2,
+            v1: x.v1 + d[1],
+            v2: x.v2 + d[2],
+        })
+    }
+
     /// The recorded Jacobian of the period map against central differences of the map itself.
     fn jacobian_error(model: Model, omega: f64) -> f64 {
         let s = Settings {
@@ -523,13 +534,7 @@ mod tests {
         let mut j = Jacobian::default();
         exact.period(&mut x.clone(), &mut Integrals::default(), Some(&mut j));
         let map = |d: [f64; 3]| {
-            let mut y = exact.start(Point {
-                t: x.t,
-                u1: x.u1 + d[0],
-                u2: x.u2,
-                v1: x.v1 + d[1],
-                v2: x.v2 + d[2],
-            });
+            let mut y = shifted(&exact, &x, d);
             exact.period(&mut y, &mut Integrals::default(), None);
             [y.u1, y.v1, y.v2]
         };
@@ -643,13 +648,7 @@ mod tests {
                     j.want_gradients();
                     exact.period(&mut x.clone(), &mut Integrals::default(), Some(&mut j));
                     let period = |d: [f64; 3]| {
-                        let mut y = exact.start(Point {
-                            t: x.t,
-                            u1: x.u1 + d[0],
-                            u2: x.u2,
-                            v1: x.v1 + d[1],
-                            v2: x.v2 + d[2],
-                        });
+                        let mut y = shifted(&exact, &x, d);
                         let mut sums = Integrals::default();
                         exact.period(&mut y, &mut sums, None);
                         let i = [sums.v1_sin, sums.v1_sq, sums.v2_sq, sums.w_sq_engaged];

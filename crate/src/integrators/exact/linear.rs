@@ -223,10 +223,7 @@ pub(crate) fn build(
             half,
             scan,
             switch_of_w: None,
-            restart: Vec::new(),
-            restart_sources: Vec::new(),
-            sensitivity_terms: Vec::new(),
-            sensitivity_ranges: Default::default(),
+            lists: Default::default(),
         }
         .prepared(),
     )

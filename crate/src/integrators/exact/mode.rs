@@ -73,6 +73,14 @@ pub(crate) struct Mode {
     /// its coefficients from w's instead of computing them a second time; `None` where it is
     /// not, or not looked at (see [`Mode::prepared`]).
     pub(crate) switch_of_w: Option<f64>,
+    /// The nonzero responses as the pieces walk them (see [`Mode::prepared`]).
+    pub(crate) lists: Lists,
+}
+
+/// A mode's responses where they are not zero, in the orders its pieces read them: built
+/// once a mode is complete ([`Mode::prepared`]), empty before.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Lists {
     /// What `Piece::restart` computes, coefficient by coefficient, its zeros left out (see
     /// [`Restart`]); and the coordinates' responses the entries take in turn.
     pub(crate) restart: Vec<Restart>,
@@ -87,7 +95,7 @@ pub(crate) struct Mode {
 
 /// One coefficient of one output as a piece's start makes it: the constant source's
 /// response, plus each coordinate's response times the coordinate (the next `sources` of
-/// `Mode::restart_sources`), and the harmonic source's response times Z/2 with its conjugate
+/// `Lists::restart_sources`), and the harmonic source's response times Z/2 with its conjugate
 /// added to the conjugate term.
 ///
 /// Why a list: most responses are zero (mass 1's outputs never see mass 2's coordinate, the
@@ -283,7 +291,7 @@ impl Mode {
                 }
             }
         }
-        (self.restart, self.restart_sources) = (restart, sources);
+        (self.lists.restart, self.lists.restart_sources) = (restart, sources);
         let mut terms = Vec::with_capacity(OUTPUTS * HARM * self.half.len());
         // w's sensitivity is never asked for (the switching function's stands for it).
         for o in [U1, U2, V1, V2, G] {
@@ -298,10 +306,10 @@ impl Mode {
                         }
                     }
                 }
-                self.sensitivity_ranges[o][slot] = (start, terms.len());
+                self.lists.sensitivity_ranges[o][slot] = (start, terms.len());
             }
         }
-        self.sensitivity_terms = terms;
+        self.lists.sensitivity_terms = terms;
         self
     }
 

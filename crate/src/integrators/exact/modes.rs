@@ -318,10 +318,7 @@ impl Builder {
             half,
             scan,
             switch_of_w: None,
-            restart: Vec::new(),
-            restart_sources: Vec::new(),
-            sensitivity_terms: Vec::new(),
-            sensitivity_ranges: Default::default(),
+            lists: Default::default(),
         }
         .prepared())
     }

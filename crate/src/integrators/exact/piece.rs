@@ -82,8 +82,8 @@ impl<'m> Piece<'m> {
         // Re(Z·h(σ)) = (Z·h + conj(Z·h))/2: the harmonic part and its conjugate. (Halving Z
         // first is exact, so Z/2 times h is (Z·h)/2 to the bit.)
         let half_z = z * 0.5;
-        let mut sources = mode.restart_sources.iter();
-        for entry in &mode.restart {
+        let mut sources = mode.lists.restart_sources.iter();
+        for entry in &mode.lists.restart {
             let mut v = entry.constant;
             for &(j, r) in sources.by_ref().take(entry.sources) {
                 v += r * q[j];
@@ -484,10 +484,10 @@ impl<'m> Piece<'m> {
         let mut gradient = [0.0; 3];
         let mode = self.mode;
         for (slot, (row, _, _)) in mode.coordinates.iter().enumerate() {
-            // Re Σ w·cₜbₜ over the response's nonzero terms (`Mode::sensitivity_terms`; a
+            // Re Σ w·cₜbₜ over the response's nonzero terms (`Lists::sensitivity_terms`; a
             // coordinate that reads none of u1, v1, v2, u2's, has none).
-            let (start, end) = mode.sensitivity_ranges[o][slot];
-            let h = mode.sensitivity_terms[start..end]
+            let (start, end) = mode.lists.sensitivity_ranges[o][slot];
+            let h = mode.lists.sensitivity_terms[start..end]
                 .iter()
                 .fold(0.0, |acc, &(t, c)| {
                     acc + (c.re * basis[t].re - c.im * basis[t].im)
