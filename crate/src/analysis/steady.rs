@@ -287,9 +287,10 @@ fn may_settle_by_correction(last: Option<f64>, before: Option<f64>) -> bool {
     step * step * step / (last * last) <= 100.0 * CORRECTED_LIMIT
 }
 
-/// How near the periodic orbit, relative to each component's scale, the start of a period
-/// must be (as Newton's quadratic convergence predicts it) for its first-order correction to
-/// stand for the orbit's characteristics.
+/// How near the periodic orbit, relative to each component's scale, a Newton step must land
+/// (as its quadratic convergence predicts it) for the period's first-order correction to stand
+/// for the orbit's characteristics. Measured on SWEEP-120 and in the tests below: 1e-14 would
+/// spare 2.4 % of the periods but leave a dissipation 2e-13 from the period it spares.
 const CORRECTED_LIMIT: f64 = 1e-15;
 
 /// The largest relative energy-balance residual a corrected period may keep: the balance
