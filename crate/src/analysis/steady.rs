@@ -92,9 +92,8 @@ pub(crate) fn solve<I: Integrator>(
     let mut accelerate = settings.accelerate && settings.periods.is_none();
     let mut record = I::Record::default();
     let mut last_change = f64::INFINITY;
-    // The size of the Newton step the period before jumped by, and this period's.
     // The size of the Newton step the period before jumped by, the one before it, and this
-    // period's.
+    // period's: Newton's history, forgotten where a jump is undone.
     let (mut last_step, mut step_before, mut jumped_by) = (None, None, None);
     // The state a jump started from, kept until the period after it confirms the jump.
     let mut pre_jump: Option<I::State> = None;
@@ -212,6 +211,8 @@ pub(crate) fn solve<I: Integrator>(
                 failed_jumps += 1;
                 wait = failed_jumps;
                 accelerate &= failed_jumps < MAX_FAILED_JUMPS;
+                // The steps before no longer tell how near the orbit this start is.
+                (last_step, step_before, jumped_by) = (None, None, None);
                 continue;
             }
         }
