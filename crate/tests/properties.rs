@@ -67,6 +67,32 @@ proptest! {
         prop_assert!((0.0..=1.0).contains(&c.engaged_fraction), "{}", c.engaged_fraction);
     }
 
+    /// The exact method's Newton search, which takes the orbit's characteristics from the
+    /// period its last step starts (corrected along the step, `analysis::steady`), reaches the
+    /// orbit that plain periods reach by contraction alone (within their own tolerance).
+    #[test]
+    fn the_exact_newton_search_reaches_the_orbit_plain_periods_reach(
+        p in valid_params().prop_filter("damped enough for plain periods", |p| p.h1 >= 0.05 && p.h2 >= 0.05),
+        omega in 0.1..3.0f64,
+    ) {
+        let fast = Settings { method: Method::Exact, ..Settings::default() };
+        let plain = Settings { accelerate: false, ..fast };
+        let (a, b) = (characteristics(&p, omega, &fast).unwrap(), characteristics(&p, omega, &plain).unwrap());
+        prop_assert!(a.converged && b.converged);
+        let period = 2.0 * std::f64::consts::PI / omega;
+        // mean du2/dt may cross zero: its error against du2/dt's rms over the period.
+        let rms_v2 = (b.dissipated_h2 / (p.h2 * period)).sqrt();
+        prop_assert!((a.mean_v2 - b.mean_v2).abs() <= 1e-10 * rms_v2, "mean v2 {:e} vs {:e}", a.mean_v2, b.mean_v2);
+        for (what, x, y) in [
+            ("A_v", a.a_v, b.a_v),
+            ("h1's dissipation", a.dissipated_h1, b.dissipated_h1),
+            ("h2's dissipation", a.dissipated_h2, b.dissipated_h2),
+        ] {
+            prop_assert!((x - y).abs() <= 1e-10 * x.abs().max(y.abs()), "{what} {x:e} vs {y:e}");
+        }
+        prop_assert!(a.energy_residual.abs() <= 1e-12, "energy residual {:e}", a.energy_residual);
+    }
+
     #[test]
     fn a_fixed_number_of_periods_is_exactly_what_is_integrated(
         p in valid_params(), omega in 0.3..5.0f64, periods in 1u32..6, model in model(), method in method(),
