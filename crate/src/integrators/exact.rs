@@ -248,7 +248,9 @@ impl Exact {
     ) {
         // The gradients are the penalty model's: its field is continuous at the switches,
         // so moving a switch moves no integral to first order (the clutch's lock is a jump).
-        let gradients = !self.clutch();
+        // What the record asks holds for the whole stretch.
+        let wanted = !self.clutch() && jacobian.as_ref().is_some_and(|j| j.gradients);
+        let skip_integrals = jacobian.as_ref().is_some_and(|j| j.skip_integrals);
         let end = s.t + span;
         // One piece, restarted at each switch (see `Piece::restart`), built in place here
         // rather than moved (it holds a few kilobytes).
@@ -275,8 +277,7 @@ impl Exact {
                 None => mode.exps(tau),
             };
             let mut gradient = [[0.0; 3]; 4];
-            let wanted = gradients && jacobian.as_ref().is_some_and(|j| j.gradients);
-            if !jacobian.as_ref().is_some_and(|j| j.skip_integrals) {
+            if !skip_integrals {
                 let [v1_sin, v1_sq, v2_sq, w_sq] =
                     piece.integrals(tau, self.omega, &exps, wanted.then_some(&mut gradient));
                 sums.v1_sin += v1_sin;

@@ -469,9 +469,7 @@ impl<'m> Piece<'m> {
                     if by_q == 0.0 {
                         continue;
                     }
-                    for (gx, &x) in g.iter_mut().zip(&[0usize, 2, 3]) {
-                        *gx += by_q * row[x];
-                    }
+                    add_through_row(g, by_q, row);
                 }
             }
         }
@@ -495,9 +493,7 @@ impl<'m> Piece<'m> {
             if h == 0.0 {
                 continue;
             }
-            for (col, x) in [0usize, 2, 3].into_iter().enumerate() {
-                gradient[col] += h * row[x];
-            }
+            add_through_row(&mut gradient, h, row);
         }
         gradient
     }
@@ -512,6 +508,14 @@ impl<'m> Piece<'m> {
     pub(crate) fn jacobian_from(&self, basis: &[C64; MAX_TERMS]) -> Matrix3<f64> {
         let rows = [U1, V1, V2].map(|o| self.sensitivity(o, basis));
         Matrix3::from_fn(|r, c| rows[r][c])
+    }
+}
+
+/// Adds `h` times a coordinate's row, read at (u1, v1, v2) (a row is over (u1, u2, v1, v2)),
+/// to a gradient with respect to the piece's starting (u1, v1, v2): ∂/∂q taken to the state.
+fn add_through_row(gradient: &mut [f64; 3], h: f64, row: &[f64; 4]) {
+    for (g, x) in gradient.iter_mut().zip([0usize, 2, 3]) {
+        *g += h * row[x];
     }
 }
 
