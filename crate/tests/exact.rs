@@ -269,3 +269,54 @@ fn a_period_that_skipped_its_integrals_is_integrated_again_where_it_ends_the_sea
         }
     }
 }
+
+/// Where Newton's first jumps fail far from the orbit (here from rest, mass 2 heavy and the
+/// coupling's switches moving with every start), the search takes jumping up again once plain
+/// periods have brought the state nearer, instead of contracting to the tolerance alone: it
+/// reaches the orbit plain periods reach, in a fraction of their periods, and balances its
+/// energy to rounding, not to the tolerance. (A property test found it: without the retry
+/// it took 143 periods and left a residual of 2.3e-12.)
+#[test]
+fn jumps_that_failed_far_from_the_orbit_are_tried_again_nearer_it() {
+    let p = Params {
+        mu: 7.60932620157632,
+        h1: 0.17222084472422963,
+        h2: 0.12402234829351708,
+        n1: 2.4301514622437357,
+        a: 0.05,
+        f2: -0.006500295591652556,
+        lambda: 455.17696831829494,
+        initial: vibromotor::Initial {
+            u1: 0.0,
+            u2: 0.0,
+            v1: 0.0,
+            v2: 0.0,
+        },
+    };
+    let omega = 2.0766840015811137;
+    let plain = Settings {
+        method: Method::Exact,
+        accelerate: false,
+        ..Settings::default()
+    };
+    let fast = exact(&p, omega, Model::Penalty);
+    let slow = characteristics(&p, omega, &plain).unwrap();
+    assert!(fast.converged && slow.converged);
+    for (what, a, b) in [
+        ("mean v2", fast.mean_v2, slow.mean_v2),
+        ("A_v", fast.a_v, slow.a_v),
+        ("h1's dissipation", fast.dissipated_h1, slow.dissipated_h1),
+    ] {
+        assert!(
+            (a - b).abs() <= 1e-10 * b.abs(),
+            "{what} {a:e} against {b:e}"
+        );
+    }
+    assert!(
+        4 * fast.periods < slow.periods,
+        "{} periods against plain periods' {}",
+        fast.periods,
+        slow.periods
+    );
+    assert!(fast.energy_residual.abs() <= 1e-13, "{fast:?}");
+}

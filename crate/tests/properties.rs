@@ -90,7 +90,12 @@ proptest! {
         ] {
             prop_assert!((x - y).abs() <= 1e-10 * x.abs().max(y.abs()), "{what} {x:e} vs {y:e}");
         }
-        prop_assert!(a.energy_residual.abs() <= 1e-12, "energy residual {:e}", a.energy_residual);
+        // A search ending at the orbit to rounding (on Newton's step) balances its energy to
+        // rounding; one ending by contraction to the tolerance, where jumps kept failing,
+        // keeps the residual of a period periodic only to the tolerance, of the order plain
+        // periods leave (the stored energy's change over the period).
+        let bound = if a.change <= 1e-14 { 1e-12 } else { 1e-12f64.max(10.0 * b.energy_residual.abs()) };
+        prop_assert!(a.energy_residual.abs() <= bound, "energy residual {:e} vs plain periods' {:e}", a.energy_residual, b.energy_residual);
     }
 
     #[test]

@@ -12,7 +12,10 @@
 //! solver integrates the next period to *check*: convergence is still detected, never assumed.
 //! A jump is refused when it is implausibly large, undone when the period that checks it does
 //! not balance its energy, and where the period after a jump changes no less than the one
-//! before it, the solver stops jumping and continues with plain periods.
+//! before it, the solver goes back and continues with plain periods, jumping again a little
+//! later; after three such failures it waits until plain periods have shrunk the change a
+//! hundredfold, nearer the orbit where Newton's linear model holds, and tries again (three
+//! times at most).
 //!
 //! **Sparing the confirming period.** Where the integrator records the gradients of a period's
 //! integrals with respect to its start (the exact one, for the penalty model), the period a
@@ -105,6 +108,9 @@ pub(crate) fn solve<I: Integrator>(
     let mut work = 0u64;
     // Jumps that failed to bring the boundaries closer, and periods to wait before the next.
     let (mut failed_jumps, mut wait) = (0u32, 0u32);
+    // Where plain periods took over after MAX_FAILED_JUMPS failures, the change below which
+    // jumping is tried again, and how many such rounds are left.
+    let (mut retry_below, mut retries) = (None::<f64>, MAX_RETRIES);
     for k in 1..=max_periods {
         let before = state;
         let mut sums = Integrals::default();
@@ -206,11 +212,18 @@ pub(crate) fn solve<I: Integrator>(
                 // The jump did not bring the boundaries closer (the switches moved, or the map
                 // is not as linear here as Newton assumes): go back to where it started, let
                 // plain periods bring the state nearer, then try again, a little later each
-                // time; after MAX_FAILED_JUMPS failures, plain periods only.
+                // time; after MAX_FAILED_JUMPS failures, plain periods until they have
+                // shrunk the change by RETRY_FACTOR (see below).
                 state = origin;
                 failed_jumps += 1;
                 wait = failed_jumps;
-                accelerate &= failed_jumps < MAX_FAILED_JUMPS;
+                if failed_jumps >= MAX_FAILED_JUMPS {
+                    accelerate = false;
+                    if retries > 0 {
+                        retries -= 1;
+                        retry_below = Some(last_change * RETRY_FACTOR);
+                    }
+                }
                 // The steps before no longer tell how near the orbit this start is.
                 (last_step, step_before, jumped_by) = (None, None, None);
                 continue;
@@ -270,6 +283,15 @@ pub(crate) fn solve<I: Integrator>(
         last_change = change;
         step_before = last_step;
         last_step = jumped_by.take();
+        // Jumps failed far from the orbit, where the switches move with the start; plain
+        // periods have brought the state much nearer since, where Newton's linear model holds:
+        // one more round of jumping, ended by its first failure.
+        if retry_below.is_some_and(|r| change < r) {
+            retry_below = None;
+            accelerate = true;
+            failed_jumps = MAX_FAILED_JUMPS - 1;
+            wait = 0;
+        }
     }
     unreachable!("the loop returns at its last period")
 }
@@ -358,6 +380,20 @@ fn orbit_from<I: Integrator>(
 
 /// Jumps that may fail to bring the boundaries closer before the solver stops jumping.
 const MAX_FAILED_JUMPS: u32 = 3;
+
+/// How many times jumping is taken up again after [`MAX_FAILED_JUMPS`] failures, each time
+/// once plain periods have shrunk the change by [`RETRY_FACTOR`] since the last failure; each
+/// round costs at most one failed jump. (On 3,000 random parameter sets over the page's ranges
+/// ten rounds took no fewer periods than three.)
+const MAX_RETRIES: u32 = 3;
+
+/// The factor by which plain periods must shrink the change before jumping is tried again.
+/// Measured on 3,000 random parameter sets over the page's ranges, the exact penalty model's
+/// periods in all: 16,870 at 0.3 (too near the failure, it fails again), 15,824 at 0.1,
+/// 15,941 at 1e-2 (kept, for the margin), 16,166 at 1e-3, 18,688 without retries (up to 936
+/// periods for one set against 299, whose energy residual, converged by contraction alone to
+/// the tolerance, read 3e-11 against 2e-13 at worst with retries).
+const RETRY_FACTOR: f64 = 1e-2;
 
 /// The largest relative energy-balance residual accepted on the period that confirms a jump.
 const JUMP_RESIDUAL_LIMIT: f64 = 1e-3;
