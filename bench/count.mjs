@@ -23,6 +23,8 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
+import { option } from './options.mjs';
+
 const HERE = dirname(fileURLToPath(import.meta.url));
 const CASES = {
   exact: { method: 'exact' },
@@ -41,11 +43,6 @@ async function child(pkg, what, sweeps) {
   const mod = await import(pathToFileURL(join(pkg, 'vibromotor.js')).href);
   mod.initSync({ module: readFileSync(join(pkg, 'vibromotor_bg.wasm')) });
   for (let i = 0; i < sweeps; i++) mod.sweep_packed(PAPER, CASES[what], omegas);
-}
-
-function option(name, fallback) {
-  const i = process.argv.indexOf(`--${name}`);
-  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
 }
 
 /** Instructions of one run of `sweeps` sweeps of `what`, as callgrind counts them. */

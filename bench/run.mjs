@@ -26,6 +26,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { loadavg } from 'node:os';
 import { gzipSync } from 'node:zlib';
 
+import { option } from './options.mjs';
 import { serve } from './serve.mjs';
 import { measurePage } from './page.mjs';
 import { measureMap, measureNativeMap } from './map.mjs';
@@ -43,12 +44,6 @@ const WASM = join(PAGE_ROOT, 'www', 'pkg', 'vibromotor_bg.wasm');
 const CLI = process.env.VIBROMOTOR_CLI ?? join(dirname(fileURLToPath(import.meta.url)), '..', 'target', 'release', 'vibromotor');
 /** Issue 10's size limit of the .wasm, raw, in bytes. */
 const WASM_LIMIT = 350_000;
-
-
-function option(name, fallback) {
-  const i = process.argv.indexOf(`--${name}`);
-  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
-}
 
 /** Playwright's Chromium launcher from whichever package is installed. */
 async function chromiumLauncher() {
