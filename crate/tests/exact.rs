@@ -320,3 +320,78 @@ fn jumps_that_failed_far_from_the_orbit_are_tried_again_nearer_it() {
     );
     assert!(fast.energy_residual.abs() <= 1e-13, "{fast:?}");
 }
+
+/// A nearly free mass 2 (h2 small, μ large) pushed by its constant force runs far ahead of a
+/// heavily damped mass 1, the coupling never engages, and the orbit is known: du2/dt = f2/h2
+/// throughout, and mass 1 a forced damped oscillator whose input a∫du1/dt·sin ωt over a period
+/// is π·h1·V²/ω, V = aω/√((n1² − ω²)² + (h1·ω)²). The Newton step from rest to it is some 150
+/// times du2/dt's rms over the first period, but within 100 times f2/h2, the speed it is
+/// heading for: taken, it settles in a few periods. (A random set over the page's ranges
+/// found it: the step was refused and 5,000 plain periods, contracting by 0.4 % each, ended
+/// unconverged.)
+#[test]
+fn a_far_but_true_newton_step_to_a_nearly_free_mass_2_is_taken() {
+    let p = Params {
+        mu: 56.842122913188334,
+        h1: 4.509912259598331,
+        h2: 0.0014571205084612361,
+        n1: 0.61467445963787,
+        a: 0.20106690140200478,
+        f2: 0.02676225643418205,
+        lambda: 11048.736445655168,
+        initial: vibromotor::Initial {
+            u1: -0.262029633189637,
+            u2: -0.4329927027397056,
+            v1: -0.34720400324990386,
+            v2: -0.24198254735926295,
+        },
+    };
+    let omega = 0.04350284952789239;
+    let amplitude =
+        p.a * omega / ((p.n1 * p.n1 - omega * omega).powi(2) + (p.h1 * omega).powi(2)).sqrt();
+    let a_v = std::f64::consts::PI * p.h1 * amplitude * amplitude / omega;
+    for model in [Model::Penalty, Model::Clutch] {
+        let c = exact(&p, omega, model);
+        assert!(c.converged && c.periods <= 10, "{model:?}: {c:?}");
+        assert_eq!(c.engaged_fraction, 0.0, "{model:?}");
+        let mean_v2 = p.f2 / p.h2;
+        assert!(
+            (c.mean_v2 - mean_v2).abs() <= 1e-12 * mean_v2,
+            "{model:?}: mean v2 {:e} against {mean_v2:e}",
+            c.mean_v2
+        );
+        assert!(
+            (c.a_v - a_v).abs() <= 1e-12 * a_v,
+            "{model:?}: A_v {:e} against {a_v:e}",
+            c.a_v
+        );
+    }
+}
+
+/// A jump refused as implausibly far (here mass 1 almost without spring or friction, so u1's
+/// step dwarfs its motion over the first period) is tried again once plain periods have
+/// brought the state nearer, as a failed one is: the search settles in some 120 periods
+/// where, refused once for good, it ended unconverged after 5,000.
+#[test]
+fn a_jump_refused_as_implausible_is_tried_again_nearer_the_orbit() {
+    let p = Params {
+        mu: 1.418672890809908,
+        h1: 0.010552123637592442,
+        h2: 0.003202826406884061,
+        n1: 0.006290895576694933,
+        a: 0.8222134768514272,
+        f2: 0.007454262994260705,
+        lambda: 151199.85415231978,
+        initial: vibromotor::Initial {
+            u1: -0.018797151655547184,
+            u2: 0.3259746489901505,
+            v1: -0.14314576920395505,
+            v2: 0.0674799990238324,
+        },
+    };
+    for model in [Model::Penalty, Model::Clutch] {
+        let c = exact(&p, 4.290005100197232, model);
+        assert!(c.converged && c.periods <= 500, "{model:?}: {c:?}");
+        assert!(c.energy_residual.abs() <= 1e-10, "{model:?}: {c:?}");
+    }
+}

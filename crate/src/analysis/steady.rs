@@ -13,9 +13,9 @@
 //! A jump is refused when it is implausibly large, undone when the period that checks it does
 //! not balance its energy, and where the period after a jump changes no less than the one
 //! before it, the solver goes back and continues with plain periods, jumping again a little
-//! later; after three such failures it waits until plain periods have shrunk the change a
-//! hundredfold, nearer the orbit where Newton's linear model holds, and tries again (three
-//! times at most).
+//! later. After three such failures, or a refused jump, it waits until plain periods have
+//! shrunk the change a hundredfold, nearer the orbit where Newton's linear model holds, and
+//! tries again (three times at most).
 //!
 //! **Sparing the confirming period.** Where the integrator records the gradients of a period's
 //! integrals with respect to its start (the exact one, for the penalty model), the period a
@@ -108,8 +108,8 @@ pub(crate) fn solve<I: Integrator>(
     let mut work = 0u64;
     // Jumps that failed to bring the boundaries closer, and periods to wait before the next.
     let (mut failed_jumps, mut wait) = (0u32, 0u32);
-    // Where plain periods took over after MAX_FAILED_JUMPS failures, the change below which
-    // jumping is tried again, and how many such rounds are left.
+    // Where plain periods took over (after MAX_FAILED_JUMPS failures, or an implausible
+    // jump), the change below which jumping is tried again, and how many such rounds are left.
     let (mut retry_below, mut retries) = (None::<f64>, MAX_RETRIES);
     for k in 1..=max_periods {
         let before = state;
@@ -219,10 +219,7 @@ pub(crate) fn solve<I: Integrator>(
                 wait = failed_jumps;
                 if failed_jumps >= MAX_FAILED_JUMPS {
                     accelerate = false;
-                    if retries > 0 {
-                        retries -= 1;
-                        retry_below = Some(last_change * RETRY_FACTOR);
-                    }
+                    retry_below = set_aside(last_change, &mut retries);
                 }
                 // The steps before no longer tell how near the orbit this start is.
                 (last_step, step_before, jumped_by) = (None, None, None);
@@ -257,6 +254,7 @@ pub(crate) fn solve<I: Integrator>(
                         extra += extra_periods;
                         work += extra_steps;
                         if plausible_jump(
+                            params,
                             &periodic_part(integrator.point(&origin)),
                             &periodic_part(integrator.point(&state)),
                             &scale_sums,
@@ -265,8 +263,10 @@ pub(crate) fn solve<I: Integrator>(
                         ) {
                             pre_jump = Some(origin);
                         } else {
+                            // Nearer the orbit the step is smaller: try again there.
                             state = origin;
                             accelerate = false;
+                            retry_below = set_aside(change, &mut retries);
                         }
                     }
                     Jump::Skipped {
@@ -283,9 +283,9 @@ pub(crate) fn solve<I: Integrator>(
         last_change = change;
         step_before = last_step;
         last_step = jumped_by.take();
-        // Jumps failed far from the orbit, where the switches move with the start; plain
-        // periods have brought the state much nearer since, where Newton's linear model holds:
-        // one more round of jumping, ended by its first failure.
+        // Jumps failed far from the orbit, where the switches move with the start (or one
+        // would have gone implausibly far); plain periods have brought the state much nearer
+        // since, where Newton's linear model holds: one more round, ended by its first failure.
         if retry_below.is_some_and(|r| change < r) {
             retry_below = None;
             accelerate = true;
@@ -387,6 +387,15 @@ const MAX_FAILED_JUMPS: u32 = 3;
 /// ten rounds took no fewer periods than three.)
 const MAX_RETRIES: u32 = 3;
 
+/// Jumping set aside until plain periods have shrunk the change from `change` by
+/// [`RETRY_FACTOR`], where rounds are left (else for good): the change to retry below.
+fn set_aside(change: f64, retries: &mut u32) -> Option<f64> {
+    (*retries > 0).then(|| {
+        *retries -= 1;
+        change * RETRY_FACTOR
+    })
+}
+
 /// The factor by which plain periods must shrink the change before jumping is tried again.
 /// Measured on 3,000 random parameter sets over the page's ranges, the exact penalty model's
 /// periods in all: 16,870 at 0.3 (too near the failure, it fails again), 15,824 at 0.1,
@@ -405,14 +414,26 @@ const JUMP_LIMIT: f64 = 100.0;
 /// each component (its rms over the period just integrated, or its own size if larger). Far
 /// larger jumps come from a nearly singular Jacobian, as when h2 ≈ 0 leaves mass 2 almost
 /// without relaxation.
+///
+/// du2/dt's scale is at least |f2|/h2, the speed at which the constant force alone balances
+/// mass 2's friction: where h2 is small the orbit's du2/dt lies near it (h2·mean du2/dt is f2
+/// plus the coupling's mean push), however little du2/dt changes over one period, and the
+/// jump there is far but true. (Measured on 3,000 random sets over the page's whole ranges,
+/// exact method: with this and the retry after an implausible jump, 19 searches of 3,000 per
+/// model end unconverged at the period limit instead of 25 and 22, in 45 % fewer periods;
+/// nothing changes over the ranges the property tests draw from.)
 fn plausible_jump(
+    params: &Params,
     from: &[f64; 3],
     to: &[f64; 3],
     sums: &Integrals,
     period: f64,
     omega: f64,
 ) -> bool {
-    let scale = component_scales(sums, period, omega);
+    let mut scale = component_scales(sums, period, omega);
+    if params.h2 > 0.0 {
+        scale[2] = scale[2].max((params.f2 / params.h2).abs());
+    }
     (0..3).all(|i| (to[i] - from[i]).abs() <= JUMP_LIMIT * scale[i].max(from[i].abs()))
 }
 
