@@ -395,3 +395,32 @@ fn a_jump_refused_as_implausible_is_tried_again_nearer_the_orbit() {
         assert!(c.energy_residual.abs() <= 1e-10, "{model:?}: {c:?}");
     }
 }
+
+/// A mass 1 almost without spring (n1 = 0.011) is pushed by the coupling's mean force some
+/// 1,900 off its spring's rest, against an oscillation of some 0.2: the Newton step from the
+/// start is some 1,800 times u1's scale over the first period, but within 100 times |f2|/n1²,
+/// the spring's deflection under the constant force. Taken, the search settles in a few
+/// periods where, refused, it waited for some 3,300 plain periods to bring it nearer.
+#[test]
+fn a_far_but_true_newton_step_to_a_spring_far_from_rest_is_taken() {
+    let p = Params {
+        mu: 6.597903688846919,
+        h1: 0.0020642686421113825,
+        h2: 4.248208722499093,
+        n1: 0.010812769072913175,
+        a: 0.3680018834883627,
+        f2: 0.041823279061716914,
+        lambda: 47.47206652202901,
+        initial: vibromotor::Initial {
+            u1: 0.21605032418030146,
+            u2: -0.06421916112104353,
+            v1: -0.235082507677277,
+            v2: 0.29189103085092627,
+        },
+    };
+    for model in [Model::Penalty, Model::Clutch] {
+        let c = exact(&p, 0.5927893245637057, model);
+        assert!(c.converged && c.periods <= 20, "{model:?}: {c:?}");
+        assert!(c.energy_residual.abs() <= 1e-12, "{model:?}: {c:?}");
+    }
+}
