@@ -69,7 +69,7 @@ proptest! {
 
     /// The exact method's Newton search, which takes the orbit's characteristics from the
     /// period its last step starts (corrected along the step, `analysis::steady`), reaches the
-    /// orbit that plain periods reach by contraction alone (within their own tolerance).
+    /// orbit that plain periods reach by contraction alone (taken to rounding).
     #[test]
     fn the_exact_newton_search_reaches_the_orbit_plain_periods_reach(
         p in valid_params().prop_filter("damped enough for plain periods", |p| p.h1 >= 0.05 && p.h2 >= 0.05),
@@ -79,6 +79,10 @@ proptest! {
         let plain = Settings { accelerate: false, ..fast };
         let (a, b) = (characteristics(&p, omega, &fast).unwrap(), characteristics(&p, omega, &plain).unwrap());
         prop_assert!(a.converged && b.converged);
+        // Where plain periods contract slowly, their last change (below 1e-12) understates
+        // their distance from the orbit, change/(1 − ratio): as many periods again take them
+        // to rounding (one set stopped 1e-10 off after 1,245 periods, at a ratio of 0.992).
+        let b = characteristics(&p, omega, &Settings { periods: Some(2 * b.periods), ..plain }).unwrap();
         let period = 2.0 * std::f64::consts::PI / omega;
         // mean du2/dt may cross zero: its error against du2/dt's rms over the period.
         let rms_v2 = (b.dissipated_h2 / (p.h2 * period)).sqrt();
