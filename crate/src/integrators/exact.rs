@@ -51,8 +51,15 @@ const MAX_SWITCHES_PER_STEP: usize = 64;
 
 /// A state of the exact integrator: time, displacements, velocities and the coupling mode
 /// (an index into the integrator's two modes: 0 free, 1 coupled).
+///
+/// The time is `origin + t`, `origin` a whole number of periods (where the load's phase is
+/// zero) and `t` the time since: the load's phase is ω·`t`, to rounding of `t` alone, however
+/// many periods have been done (see [`Integrator::period`] below). An absolute time would carry
+/// its rounding into the phase, some 1e-12 of a radian after a thousand periods, and a search
+/// that runs that long would stall there, above its tolerance.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct ExactState {
+    origin: f64,
     t: f64,
     u1: f64,
     u2: f64,
@@ -370,6 +377,7 @@ impl Integrator for Exact {
 
     fn start(&self, p: Point) -> ExactState {
         let mut s = ExactState {
+            origin: 0.0,
             t: p.t,
             u1: p.u1,
             u2: p.u2,
@@ -388,7 +396,7 @@ impl Integrator for Exact {
 
     fn point(&self, s: &ExactState) -> Point {
         Point {
-            t: s.t,
+            t: s.origin + s.t,
             u1: s.u1,
             u2: s.u2,
             v1: s.v1,
@@ -419,7 +427,15 @@ impl Integrator for Exact {
     }
 
     fn end_period(&self, s: &mut ExactState, t_end: f64) {
-        s.t = t_end;
+        s.t = t_end - s.origin;
+    }
+
+    /// One whole period, after which the time since the origin is what it was at the start
+    /// and the origin a period later: the load's phase comes back to the bit.
+    fn period(&self, s: &mut ExactState, sums: &mut Integrals, record: Option<&mut Jacobian>) {
+        let (origin, t) = (s.origin, s.t);
+        self.advance(s, self.steps_per_period(), sums, record);
+        (s.origin, s.t) = (origin + 2.0 * std::f64::consts::PI / self.omega, t);
     }
 
     fn jump_cost(&self) -> u32 {
@@ -512,7 +528,7 @@ mod tests {
     /// The state `x` moved by `d` in (u1, v1, v2), its mode worked out afresh.
     fn shifted(exact: &Exact, x: &ExactState, d: [f64; 3]) -> ExactState {
         exact.start(Point {
-            t: x.t,
+            t: exact.point(x).t,
             u1: x.u1 + d[0],
             u2: x.u2,
             v1: x.v1 + d[1],
