@@ -421,9 +421,9 @@ const JUMP_LIMIT: f64 = 100.0;
 /// du2/dt lies near it: h2·mean du2/dt is f2 plus the coupling's mean push), and u1's at least
 /// |f2|/n1², the spring's deflection under that force (where n1 is small the coupling's mean
 /// push, f2's order, sets mass 1 far off its spring's rest). Measured on 3,000 random sets over
-/// the page's whole ranges, exact method: with both and the retry after a refused jump, 13
-/// searches of 3,000 per model end unconverged at the period limit instead of 25 (penalty) and
-/// 22 (clutch), in 58 % fewer periods; nothing changes over the ranges the property tests
+/// the page's whole ranges, exact method, penalty and clutch: with both and the retry after a
+/// refused jump, 13 of the 6,000 searches end unconverged at the period limit instead of 47,
+/// in 130,069 periods instead of 317,841; nothing changes over the ranges the property tests
 /// draw from.
 fn plausible_jump(
     params: &Params,
