@@ -451,3 +451,32 @@ fn thousands_of_periods_keep_the_load_in_phase() {
         }
     }
 }
+
+/// A component far off its own motion (u1 some 2,350 off the spring's rest, n1 = 0.002,
+/// against an oscillation of 0.02) carries a rounding of 2.6e-11 of its scale in its value
+/// alone: the change between boundaries is measured less the values' own resolution, so the
+/// search settles instead of running to the period limit at a change of 2.6e-11 (as the
+/// clutch did, 5,000 periods, before).
+#[test]
+fn a_component_far_off_its_motion_settles_at_its_resolution() {
+    let p = Params {
+        mu: 0.013979782119649974,
+        h1: 1.2331228976536466,
+        h2: 0.010420983515114435,
+        n1: 0.0019060773786017116,
+        a: 0.6170401799842721,
+        f2: -0.008531982146844738,
+        lambda: 787865.2107958384,
+        initial: vibromotor::Initial {
+            u1: 0.129546822034041,
+            u2: -0.4703505256633941,
+            v1: 0.023669340139168438,
+            v2: -0.3820474139232518,
+        },
+    };
+    for model in [Model::Penalty, Model::Clutch] {
+        let c = exact(&p, 4.856153127130987, model);
+        assert!(c.converged && c.periods <= 20, "{model:?}: {c:?}");
+        assert!(c.energy_residual.abs() <= 1e-12, "{model:?}: {c:?}");
+    }
+}

@@ -41,12 +41,13 @@ fn component_scales(sums: &Integrals, period: f64, omega: f64) -> [f64; 3] {
 }
 
 /// The relative change of the periodic part between two boundaries, each component against
-/// its scale over the period (the rms of du1/dt and du2/dt, and rms(du1/dt)/ω for u1).
+/// its scale over the period (the rms of du1/dt and du2/dt, and rms(du1/dt)/ω for u1), less
+/// the [`RESOLUTION`] of the values compared.
 fn relative_change(a: [f64; 3], b: [f64; 3], sums: &Integrals, period: f64, omega: f64) -> f64 {
     let scale = component_scales(sums, period, omega);
     (0..3)
         .map(|i| {
-            let d = (a[i] - b[i]).abs();
+            let d = ((a[i] - b[i]).abs() - RESOLUTION * a[i].abs().max(b[i].abs())).max(0.0);
             if d == 0.0 {
                 0.0
             } else {
@@ -55,6 +56,13 @@ fn relative_change(a: [f64; 3], b: [f64; 3], sums: &Integrals, period: f64, omeg
         })
         .fold(0.0, f64::max)
 }
+
+/// The part of a difference that rounding alone can make, relative to the values compared:
+/// 64 units in their last place. Where a component sits far off its own motion (u1 some
+/// 2,300 off its spring's rest against an oscillation of 0.02, n1 = 0.002), the rounding of
+/// its value alone is 2.6e-11 of its scale, and a search measured to 1e-12 against that scale
+/// could never settle; a difference of a few ulps says nothing of the motion either way.
+const RESOLUTION: f64 = 64.0 * f64::EPSILON;
 
 /// The periodic part compared between boundaries: (u1, du1/dt, du2/dt).
 fn periodic_part(p: Point) -> [f64; 3] {
