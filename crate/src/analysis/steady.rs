@@ -389,8 +389,8 @@ fn orbit_from<I: Integrator>(
 /// Jumps that may fail to bring the boundaries closer before the solver stops jumping.
 const MAX_FAILED_JUMPS: u32 = 3;
 
-/// How many times jumping is taken up again after [`MAX_FAILED_JUMPS`] failures, each time
-/// once plain periods have shrunk the change by [`RETRY_FACTOR`] since the last failure; each
+/// How many times jumping is taken up again after [`MAX_FAILED_JUMPS`] failures or a refused
+/// jump, each time once plain periods have shrunk the change by [`RETRY_FACTOR`] since; each
 /// round costs at most one failed jump. (On 3,000 random parameter sets over the page's ranges
 /// ten rounds took no fewer periods than three.)
 const MAX_RETRIES: u32 = 3;

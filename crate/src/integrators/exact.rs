@@ -525,15 +525,18 @@ mod tests {
     use super::*;
     use crate::known::paper;
 
-    /// The state `x` moved by `d` in (u1, v1, v2), its mode worked out afresh.
+    /// The state `x` moved by `d` in (u1, v1, v2), its mode worked out afresh, its time kept
+    /// as `x` keeps it (the same origin, so the load's phase is computed the same way).
     fn shifted(exact: &Exact, x: &ExactState, d: [f64; 3]) -> ExactState {
-        exact.start(Point {
-            t: exact.point(x).t,
+        let mut y = exact.start(Point {
+            t: x.t,
             u1: x.u1 + d[0],
             u2: x.u2,
             v1: x.v1 + d[1],
             v2: x.v2 + d[2],
-        })
+        });
+        y.origin = x.origin;
+        y
     }
 
     /// The recorded Jacobian of the period map against central differences of the map itself.
