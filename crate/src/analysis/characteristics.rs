@@ -99,7 +99,10 @@ impl Characteristics {
             dt,
             steps_per_period,
             chatter_bound,
-            engaged_fraction: sums.engaged_time / period,
+            // The engaged time is a sum of pieces (steps, substeps, the stretches between
+            // switches), which a coupling engaged all period long brings to the period only to
+            // rounding: 1 + 5e-13 for one locked clutch (proptest). A fraction it is.
+            engaged_fraction: (sums.engaged_time / period).clamp(0.0, 1.0),
             dt_exceeds_chatter_bound: dt > chatter_bound,
         }
     }
