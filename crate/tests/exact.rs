@@ -1,12 +1,15 @@
 //! The exact integrator's promises beyond agreeing with the independent reference
 //! (`exact_reference.rs`): Newmark converges to it at second order, the penalty model converges
 //! to the exact clutch as 1/λ, a stiff λ costs it nothing more, degenerate parameters that
-//! confluent exponents make awkward are solved all the same, and its histories follow the same
-//! motion as Newmark's.
+//! confluent exponents make awkward are solved all the same, its histories follow the same
+//! motion as Newmark's, and a sweep, which rebuilds each ω's modes from the last ω's, gives
+//! each point's answer as it is computed alone.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
-use vibromotor::known::paper;
-use vibromotor::{characteristics, history, Characteristics, Method, Model, Params, Settings};
+use vibromotor::known::{paper, sensible};
+use vibromotor::{
+    characteristics, history, sweep, Characteristics, Grid, Method, Model, Params, Settings,
+};
 
 fn exact(p: &Params, omega: f64, model: Model) -> Characteristics {
     let s = Settings {
@@ -478,5 +481,51 @@ fn a_component_far_off_its_motion_settles_at_its_resolution() {
         let c = exact(&p, 4.856153127130987, model);
         assert!(c.converged && c.periods <= 20, "{model:?}: {c:?}");
         assert!(c.energy_residual.abs() <= 1e-12, "{model:?}: {c:?}");
+    }
+}
+
+/// A sweep hands each ω's modes to the next ω, which rebuilds them from what does not depend on
+/// ω: every point is the one computed alone, to the bit, for both models, over the sensible
+/// sets and through the resonances of mass 1 (ω = 1 undamped, where the robust construction
+/// takes over and gives the mode back).
+#[test]
+fn a_sweep_gives_each_point_as_it_is_computed_alone() {
+    let p = paper();
+    let mut sets = sensible();
+    sets.extend([
+        ("paper", p),
+        ("undamped resonance", Params { h1: 0.0, ..p }),
+        ("no coupling", Params { lambda: 0.0, ..p }),
+    ]);
+    let grid = Grid {
+        omega_min: 0.05,
+        omega_max: 5.0,
+        points: 41,
+        log: true,
+    };
+    for (name, p) in &sets {
+        for model in [Model::Penalty, Model::Clutch] {
+            let s = Settings {
+                model,
+                method: Method::Exact,
+                ..Settings::default()
+            };
+            let swept = sweep(p, &grid, &s).unwrap();
+            for (i, &omega) in swept.omega.iter().enumerate() {
+                let alone = characteristics(p, omega, &s).unwrap();
+                let what = format!("{name}, {model:?}, ω = {omega}");
+                let pairs = [
+                    (swept.mean_v2[i], alone.mean_v2),
+                    (swept.a_n[i], alone.a_n),
+                    (swept.a_v[i], alone.a_v),
+                    (swept.eta[i], alone.eta),
+                    (swept.energy_residual[i], alone.energy_residual),
+                ];
+                for (a, b) in pairs {
+                    assert_eq!(a.to_bits(), b.to_bits(), "{what}: {a:e} against {b:e}");
+                }
+                assert_eq!(swept.periods[i], alone.periods, "{what}");
+            }
+        }
     }
 }

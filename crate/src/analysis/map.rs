@@ -5,8 +5,9 @@
 
 use serde::Serialize;
 
-use crate::analysis::steady::characteristics_from;
+use crate::analysis::steady::characteristics_reusing;
 use crate::analysis::sweep::{Continuation, Sweep};
+use crate::integrators::Reuse;
 use crate::model::error::Error;
 use crate::model::input::{fields, Input};
 use crate::model::params::{check, Params};
@@ -363,9 +364,10 @@ pub fn map_row(
     let (row_params, row_omega) = spec.y.axis.apply(params, omega, y);
     let mut out = Sweep::default();
     let mut line = Continuation::default();
+    let mut reuse = Reuse::default();
     for x in spec.x.values() {
         let (p, w) = spec.x.axis.apply(&row_params, row_omega, x);
-        let (c, end) = characteristics_from(&p, w, settings, line.predict(x))?;
+        let (c, end) = characteristics_reusing(&p, w, settings, line.predict(x), &mut reuse)?;
         line.record(x, c.converged, end);
         out.push(&c);
     }

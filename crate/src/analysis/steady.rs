@@ -29,6 +29,7 @@
 use crate::analysis::characteristics::Characteristics;
 use crate::integrators::integrals::Integrals;
 use crate::integrators::integrator::{Integrator, Jump, Point, Record, Task};
+use crate::integrators::Reuse;
 use crate::model::error::Error;
 use crate::model::params::Params;
 use crate::model::settings::Settings;
@@ -472,7 +473,20 @@ pub fn characteristics_from(
     settings: &Settings,
     warm: Option<WarmStart>,
 ) -> Result<(Characteristics, WarmStart), Error> {
-    crate::integrators::run(params, omega, settings, Steady { settings, warm })
+    characteristics_reusing(params, omega, settings, warm, &mut Reuse::default())
+}
+
+/// As [`characteristics_from`], the integrator built from what the previous point of a sweep
+/// or a map's row left in `reuse` (see `integrators::Reuse`).
+pub(crate) fn characteristics_reusing(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    warm: Option<WarmStart>,
+    reuse: &mut Reuse,
+) -> Result<(Characteristics, WarmStart), Error> {
+    let task = Steady { settings, warm };
+    crate::integrators::run_reusing(params, omega, settings, task, reuse)
 }
 
 /// Steady state as a computation any integrator can run.

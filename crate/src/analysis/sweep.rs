@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::analysis::characteristics::Characteristics;
-use crate::analysis::steady::{characteristics_from, WarmStart};
+use crate::analysis::steady::{characteristics_reusing, WarmStart};
+use crate::integrators::Reuse;
 use crate::model::error::Error;
 use crate::model::params::{check, Params};
 use crate::model::settings::Settings;
@@ -208,6 +209,7 @@ pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Res
     let mut out = Sweep::default();
     let mut left = settings.max_steps;
     let mut line = Continuation::default();
+    let mut reuse = Reuse::default();
     for &omega in omegas {
         let point = Settings {
             max_steps: left,
@@ -218,14 +220,16 @@ pub fn sweep_omegas(params: &Params, omegas: &[f64], settings: &Settings) -> Res
         } else {
             None
         };
-        let (c, end) = characteristics_from(params, omega, &point, warm).map_err(|e| match e {
-            // The point saw only what was left of the budget; name the sweep's whole budget.
-            Error::StepBudget { needed, .. } => Error::StepBudget {
-                needed: needed + (settings.max_steps - left) as f64,
-                budget: settings.max_steps,
+        let (c, end) = characteristics_reusing(params, omega, &point, warm, &mut reuse).map_err(
+            |e| match e {
+                // The point saw only what was left of the budget; name the sweep's whole budget.
+                Error::StepBudget { needed, .. } => Error::StepBudget {
+                    needed: needed + (settings.max_steps - left) as f64,
+                    budget: settings.max_steps,
+                },
+                other => other,
             },
-            other => other,
-        })?;
+        )?;
         line.record(omega, c.converged, end);
         left -= c.steps.min(left);
         out.push(&c);

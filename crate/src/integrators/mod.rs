@@ -27,8 +27,31 @@ pub(crate) fn run<T: Task>(
     settings: &Settings,
     task: T,
 ) -> Result<T::Output, Error> {
+    run_reusing(params, omega, settings, task, &mut Reuse::default())
+}
+
+/// What one ω's integrator leaves for the next ω's in a sweep or a map's row: the exact
+/// integrator, whose modes the next rebuilds from it where the parameters and the model are
+/// the same (see `exact::Exact::reusing`).
+#[derive(Default)]
+pub(crate) struct Reuse {
+    exact: Option<Exact>,
+}
+
+/// As [`run`], the integrator built from what `reuse` holds and left there for the next call.
+pub(crate) fn run_reusing<T: Task>(
+    params: &Params,
+    omega: f64,
+    settings: &Settings,
+    task: T,
+    reuse: &mut Reuse,
+) -> Result<T::Output, Error> {
     if settings.method == Method::Exact {
-        return task.run(&Exact::new(params, omega, settings)?);
+        let previous = reuse.exact.take();
+        let exact = reuse
+            .exact
+            .insert(Exact::reusing(params, omega, settings, previous)?);
+        return task.run(exact);
     }
     match settings.model {
         Model::Penalty => task.run(&Penalty::new(params, omega, settings)?),

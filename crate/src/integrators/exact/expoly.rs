@@ -113,6 +113,15 @@ impl Nodes {
         self.nu.len() - 1
     }
 
+    /// The table at another time scale, with the exponents at the given indices replaced
+    /// (the load's ±iω where a mode is rebuilt at another ω).
+    pub(crate) fn retime(&mut self, scale: f64, changes: &[(usize, C64)]) {
+        self.scale = scale;
+        for &(i, nu) in changes {
+            self.nu[i] = nu;
+        }
+    }
+
     /// The exponent of index `i`.
     pub(crate) fn get(&self, i: usize) -> C64 {
         self.nu[i]

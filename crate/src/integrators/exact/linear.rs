@@ -54,6 +54,119 @@ pub(crate) fn quadratic_roots(trace: f64, det: f64) -> [C64; 2] {
     }
 }
 
+/// What a mode built by [`build`] keeps of its eigen-decomposition for [`rebuild`]: the
+/// parts that do not depend on ω, and the parameters they came from.
+#[derive(Debug, Clone)]
+pub(crate) struct Eigen {
+    /// The parameters the kept numbers came from, to the bit: the mode's matrix, its outputs'
+    /// rows, its constant inputs and its coordinates' rows depend on them alone, not on ω
+    /// (test `a_rebuilt_mode_is_the_mode_built_afresh`).
+    from: [u64; 7],
+    /// The mode's matrix's eigenvalues, the inverse of its eigenvector matrix, and each
+    /// output's part along each eigenvector.
+    lambda: [C64; 3],
+    inverse: Matrix3<C64>,
+    along: [[C64; 3]; OUTPUTS],
+    /// The nodes of the eigenvalues, of iω (−iω the next) and of zero.
+    lam: [usize; 3],
+    n_iw: usize,
+    n_zero: usize,
+}
+
+/// The bits of the parameters a mode's matrix, outputs and constant inputs come from.
+fn parameter_bits(p: &Params) -> [u64; 7] {
+    [p.mu, p.h1, p.h2, p.n1, p.a, p.f2, p.lambda].map(f64::to_bits)
+}
+
+/// The modal coordinates of an input on the coordinates: `inverse`·`g`, over the first `d`.
+fn modal(inverse: &Matrix3<C64>, d: usize, g: &[C64; 3]) -> [C64; 3] {
+    std::array::from_fn(|m| {
+        if m < d {
+            (0..d).map(|j| inverse[(m, j)] * g[j]).sum()
+        } else {
+            ZERO
+        }
+    })
+}
+
+/// Each output's response to the harmonic input (u2's aside), added to `response`: along each
+/// eigenvector e[λ, iω] = (e^{iωσ} − e^{λσ})/(iω − λ), and the load's direct part.
+fn harmonic_responses(response: &mut Response, e: &Eigen, d: usize, lin: &Linear, iw: C64) {
+    let gh = modal(&e.inverse, d, &lin.harmonic);
+    for o in 0..OUTPUTS {
+        if o == U2 {
+            continue;
+        }
+        for mi in 0..d {
+            let h = e.along[o][mi] * gh[mi] / (iw - e.lambda[mi]);
+            response[(o, HARM)][e.n_iw] += h;
+            response[(o, HARM)][e.lam[mi]] -= h;
+        }
+        response[(o, HARM)][e.n_iw] += lin.direct_harmonic[o];
+    }
+}
+
+/// u2 = u2(0) + ∫v2 for source slot `s`: each e^{νσ} integrates to (e^{νσ} − 1)/ν, the
+/// constant to σ (the basis's last term, σ¹ at zero).
+fn u2_response(
+    response: &mut Response,
+    basis: &[(usize, usize)],
+    nodes: &Nodes,
+    n_zero: usize,
+    s: usize,
+) {
+    let sigma = nodes.len();
+    for (t, &(node, k)) in basis.iter().enumerate() {
+        let c = response[(V2, s)][t];
+        if c == ZERO || k != 0 {
+            continue;
+        }
+        if node == n_zero {
+            response[(U2, s)][sigma] += c;
+        } else {
+            let nu = nodes.get(node);
+            response[(U2, s)][t] += c / nu;
+            response[(U2, s)][n_zero] -= c / nu;
+        }
+    }
+}
+
+/// Whether two of a mode's exponents (its eigenvalues, ±iω, 0) are within [`GAP`]/T of each
+/// other, where the eigen-decomposition would lose digits.
+fn too_close(lambda: &[C64], omega: f64) -> bool {
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let d = lambda.len();
+    let iw = C64::new(0.0, omega);
+    let mut all = [ZERO; 6];
+    all[..d].copy_from_slice(lambda);
+    all[d..d + 3].copy_from_slice(&[iw, -iw, ZERO]);
+    let all = &all[..d + 3];
+    // Squared distances against the squared gap: the same test without a square root (a
+    // hypot) for each of the fifteen pairs, for every mode a sweep builds.
+    let gap = GAP / period;
+    for (i, x) in all.iter().enumerate() {
+        for y in &all[i + 1..] {
+            if (x - y).norm_sqr() < gap * gap {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+/// The longest step at which the switching function is sampled: half the shortest time of
+/// the mode's fastest oscillation (its eigenvalues', the load's, mass 1's own), and at most a
+/// sixteenth of the period.
+fn scan(lambda: &[C64], params: &Params, omega: f64) -> f64 {
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let fastest = lambda
+        .iter()
+        .map(|x| x.im.abs())
+        .fold(omega, f64::max)
+        .max(params.n1);
+    (0.5 / fastest).min(period / 16.0)
+}
+
 /// The mode by eigen-decomposition, or `None` where two of its exponents (eigenvalues, ±iω,
 /// 0) are within [`GAP`]/T of each other.
 pub(crate) fn build(
@@ -69,22 +182,10 @@ pub(crate) fn build(
     let [r1, r2] = quadratic_roots(a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
     // Fixed arrays, not vectors: d ≤ 3, and a mode is solved for every ω a sweep visits.
     let lambda: [C64; 3] = [r1, r2, C64::new(a[2][2], 0.0)];
-    let lambda = &lambda[..d];
-    let iw = C64::new(0.0, omega);
-    let mut all = [ZERO; 6];
-    all[..d].copy_from_slice(lambda);
-    all[d..d + 3].copy_from_slice(&[iw, -iw, ZERO]);
-    let all = &all[..d + 3];
-    // Squared distances against the squared gap: the same test without a square root (a
-    // hypot) for each of the fifteen pairs, for every mode a sweep builds.
-    let gap = GAP / period;
-    for (i, x) in all.iter().enumerate() {
-        for y in &all[i + 1..] {
-            if (x - y).norm_sqr() < gap * gap {
-                return None;
-            }
-        }
+    if too_close(&lambda[..d], omega) {
+        return None;
     }
+    let iw = C64::new(0.0, omega);
     // Eigenvectors: of the 2×2 block for r₁, r₂ (whichever of its rows gives the better
     // conditioned vector), and for the third rate the block's response to its drive.
     let m = |i: usize, j: usize| C64::new(a[i][j], 0.0);
@@ -114,22 +215,12 @@ pub(crate) fn build(
         }
     }
     let inverse = full.try_inverse()?;
-    let modal = |g: &[C64; 3]| -> [C64; 3] {
-        std::array::from_fn(|m| {
-            if m < d {
-                (0..d).map(|j| inverse[(m, j)] * g[j]).sum()
-            } else {
-                ZERO
-            }
-        })
-    };
-    // The inputs' modal parts, the same for every output.
-    let gh = modal(&lin.harmonic);
-    let g0 = modal(&lin.constant.map(|c| C64::new(c, 0.0)));
+    // The constant input's modal parts, the same for every output.
+    let g0 = modal(&inverse, d, &lin.constant.map(|c| C64::new(c, 0.0)));
 
     let mut nodes = Nodes::new(period, MAX_NODES);
     let mut lam = [0usize; 3];
-    for (l, &x) in lam.iter_mut().zip(lambda) {
+    for (l, &x) in lam.iter_mut().zip(&lambda[..d]) {
         *l = nodes.index(x);
     }
     let n_iw = nodes.index(iw);
@@ -139,51 +230,41 @@ pub(crate) fn build(
     basis.extend((0..nodes.len()).map(|n| (n, 0)));
     basis.push((n_zero, 1));
     // Every exponent once with power 0 (in node order), then σ¹ at zero.
-    let term = |node: usize, k: usize| if k == 0 { node } else { nodes.len() };
     let mut response = Response::zeros(basis.len());
-
+    // Each output's part along each eigenvector (u2's is never used: it integrates v2).
+    let mut along = [[ZERO; 3]; OUTPUTS];
     for o in 0..OUTPUTS {
         if o == U2 {
             continue;
         }
         let row = &lin.rows[o];
-        // The output's part along each eigenvector.
-        let along: [C64; 3] =
-            std::array::from_fn(|mi| (0..d).map(|i| vectors[mi][i] * row[i]).sum());
+        along[o] = std::array::from_fn(|mi| (0..d).map(|i| vectors[mi][i] * row[i]).sum());
         for (j, &slot) in lin.slots[..d].iter().enumerate() {
             for mi in 0..d {
-                response[(o, slot)][term(lam[mi], 0)] += along[mi] * inverse[(mi, j)];
+                response[(o, slot)][lam[mi]] += along[o][mi] * inverse[(mi, j)];
             }
         }
-        // The harmonic input: e[λ, iω] = (e^{iωσ} − e^{λσ})/(iω − λ) along each eigenvector.
+        // The constant input: e[λ, 0] = (e^{λσ} − 1)/λ along each eigenvector.
         for mi in 0..d {
-            let h = along[mi] * gh[mi] / (iw - lambda[mi]);
-            response[(o, HARM)][term(n_iw, 0)] += h;
-            response[(o, HARM)][term(lam[mi], 0)] -= h;
-            // The constant input: e[λ, 0] = (e^{λσ} − 1)/λ.
-            let c = along[mi] * g0[mi] / lambda[mi];
-            response[(o, CONST)][term(lam[mi], 0)] += c;
-            response[(o, CONST)][term(n_zero, 0)] -= c;
+            let c = along[o][mi] * g0[mi] / lambda[mi];
+            response[(o, CONST)][lam[mi]] += c;
+            response[(o, CONST)][n_zero] -= c;
         }
-        response[(o, HARM)][term(n_iw, 0)] += lin.direct_harmonic[o];
-        response[(o, CONST)][term(n_zero, 0)] += C64::new(lin.direct_constant[o], 0.0);
+        response[(o, CONST)][n_zero] += C64::new(lin.direct_constant[o], 0.0);
     }
-    // u2 = u2(0) + ∫v2: each e^{νσ} integrates to (e^{νσ} − 1)/ν, the constant to σ.
-    response[(U2, 1)][term(n_zero, 0)] = C64::new(1.0, 0.0);
+    let eigen = Eigen {
+        from: parameter_bits(params),
+        lambda,
+        inverse,
+        along,
+        lam,
+        n_iw,
+        n_zero,
+    };
+    harmonic_responses(&mut response, &eigen, d, lin, iw);
+    response[(U2, 1)][n_zero] = C64::new(1.0, 0.0);
     for s in 0..SOURCES {
-        for (t, &(node, k)) in basis.iter().enumerate() {
-            let c = response[(V2, s)][t];
-            if c == ZERO || k != 0 {
-                continue;
-            }
-            if node == n_zero {
-                response[(U2, s)][term(n_zero, 1)] += c;
-            } else {
-                let nu = nodes.get(node);
-                response[(U2, s)][t] += c / nu;
-                response[(U2, s)][term(n_zero, 0)] -= c / nu;
-            }
-        }
+        u2_response(&mut response, &basis, &nodes, n_zero, s);
     }
     let conj_node: Vec<usize> = (0..nodes.len())
         .map(|i| {
@@ -193,6 +274,7 @@ pub(crate) fn build(
                 .unwrap_or(i)
         })
         .collect();
+    let term = |node: usize, k: usize| if k == 0 { node } else { nodes.len() };
     let conj: Vec<usize> = basis.iter().map(|&(n, k)| term(conj_node[n], k)).collect();
     let uses = super::mode::output_terms(&response, &conj);
     let velocity = uses[V1] | uses[V2] | uses[W];
@@ -202,12 +284,7 @@ pub(crate) fn build(
     );
     let (v1_terms, pairs) = super::mode::quadratic_terms(kind, &conj, &uses, &velocity_terms);
     debug_assert!(basis.len() <= MAX_TERMS);
-    let fastest = lambda
-        .iter()
-        .map(|x| x.im.abs())
-        .fold(omega, f64::max)
-        .max(params.n1);
-    let scan = (0.5 / fastest).min(period / 16.0);
+    let scan = scan(&lambda[..d], params, omega);
     let half = super::mode::half_terms(&conj);
     Some(
         Mode {
@@ -224,7 +301,149 @@ pub(crate) fn build(
             scan,
             switch_of_w: None,
             lists: Default::default(),
+            eigen: Some(Box::new(eigen)),
         }
         .prepared(),
     )
+}
+
+/// `mode`, built by [`build`] at another ω, made the mode `build` would build at `omega` for
+/// the same parameters: what does not depend on ω is kept (the eigen-decomposition, the responses
+/// to the coordinates and to the constant input, the terms and pairs the integrals use, the
+/// sensitivity lists), and the rest is computed again as `build` computes it (the exponents
+/// ±iω, the responses to the harmonic input, the scan, the lists a piece's start reads), in
+/// the same operations on the same operands: every number is `build`'s to the bit. Returns
+/// false, the mode left unfit for use, where `build` would not take this way at `omega`, or
+/// the parameters or the kind of mode are not the same (to the bit), or the harmonic
+/// responses reach other terms than before (an exact cancellation): the caller builds the
+/// mode afresh.
+///
+/// Why: a sweep or a map's row visits one ω after another with the same parameters, and
+/// building both modes afresh was a fifth of the exact sweep's time.
+pub(crate) fn rebuild(
+    mode: &mut Mode,
+    lin: &Linear,
+    kind: Kind,
+    coordinates: [([f64; 4], C64, f64); 4],
+    params: &Params,
+    omega: f64,
+) -> bool {
+    let d = lin.d;
+    let Some(e) = mode.eigen.take() else {
+        return false;
+    };
+    // Compared bit by bit in a fold, not with `!=` on the arrays, which the wasm build makes a
+    // call to a bytewise memcmp.
+    let from = parameter_bits(params);
+    let same = e.from.iter().zip(&from).fold(0, |x, (a, b)| x | (a ^ b)) == 0;
+    if mode.kind != kind || !same || too_close(&e.lambda[..d], omega) {
+        return false;
+    }
+    let iw = C64::new(0.0, omega);
+    let period = 2.0 * std::f64::consts::PI / omega;
+    mode.nodes
+        .retime(period, &[(e.n_iw, iw), (e.n_iw + 1, -iw)]);
+    let harmonic_before = mode.harmonic_terms();
+    for o in 0..OUTPUTS {
+        mode.response[(o, HARM)].fill(ZERO);
+    }
+    harmonic_responses(&mut mode.response, &e, d, lin, iw);
+    u2_response(&mut mode.response, &mode.basis, &mode.nodes, e.n_zero, HARM);
+    // The terms the velocities use, and so the pairs the integrals take, follow from where
+    // their responses are nonzero: the same where their harmonic ones are nonzero on the same
+    // terms. (Other outputs' may differ: u2's on σ⁰ at zero is a sum that can cancel to 0.)
+    let harmonic = mode.harmonic_terms();
+    if [V1, V2, W]
+        .iter()
+        .any(|&o| harmonic[o] != harmonic_before[o])
+    {
+        return false;
+    }
+    mode.scan = scan(&e.lambda[..d], params, omega);
+    mode.coordinates = coordinates;
+    mode.refresh_harmonic(&harmonic);
+    mode.eigen = Some(e);
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::modes::{engaged_reusing, free_reusing, locked_reusing};
+    use super::*;
+    use crate::known::{paper, sensible};
+    use crate::model::error::Error;
+
+    type Reusing = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
+
+    /// Each mode, at one ω after another and from the one before where it can be, is the mode
+    /// built afresh at that ω, to the bit (Debug's shortest round-trip digits of every field);
+    /// across resonances (where the robust way takes over and gives the mode back) and the
+    /// degenerate parameters. The rebuilt ones are told by their basis's buffer, which a
+    /// rebuilt mode keeps: nearly every mode the eigen-decomposition builds after one it built
+    /// must be rebuilt, or the test would test nothing (and the sweeps gain nothing).
+    #[test]
+    fn a_rebuilt_mode_is_the_mode_built_afresh() {
+        let p = paper();
+        let mut sets = sensible();
+        sets.extend([
+            ("paper", p),
+            ("undamped resonance", Params { h1: 0.0, ..p }),
+            ("no spring", Params { n1: 0.0, ..p }),
+            ("no friction on mass 2", Params { h2: 0.0, ..p }),
+            ("no coupling", Params { lambda: 0.0, ..p }),
+            ("stiff coupling", Params { lambda: 1e9, ..p }),
+            ("critical damping", Params { h1: 2.0, ..p }),
+        ]);
+        // A geometric grid, then back through the resonances of mass 1 (ω = 1) and of the
+        // locked masses (1/√3 at the paper's μ).
+        let mut omegas: Vec<f64> = (0..70).map(|i| 0.05 * 1.07f64.powi(i)).collect();
+        omegas.extend([
+            1.2,
+            1.0 + 1e-3,
+            1.0,
+            1.0 - 1e-3,
+            0.7,
+            1.0 / 3f64.sqrt(),
+            0.5,
+        ]);
+        let kinds: [(&str, Reusing); 3] = [
+            ("free", free_reusing),
+            ("engaged", engaged_reusing),
+            ("locked", locked_reusing),
+        ];
+        let (mut rebuilt, mut not_rebuilt) = (0, 0);
+        for (name, p) in &sets {
+            for (kind, reusing) in kinds {
+                let mut previous: Option<Mode> = None;
+                for &omega in &omegas {
+                    // A mode the linear way after one the linear way: rebuilt, unless the
+                    // harmonic responses' pattern of zeros moved (not on this grid).
+                    let kept = previous
+                        .as_ref()
+                        .filter(|m| m.eigen.is_some())
+                        .map(|m| m.basis.as_ptr());
+                    let fresh = reusing(p, omega, None);
+                    let again = reusing(p, omega, previous.take());
+                    let what = format!("{name}, {kind} mode, ω = {omega}");
+                    match (fresh, again) {
+                        (Ok(fresh), Ok(again)) => {
+                            assert_eq!(format!("{fresh:?}"), format!("{again:?}"), "{what}");
+                            if kept == Some(again.basis.as_ptr()) {
+                                rebuilt += 1;
+                            } else if kept.is_some() && again.eigen.is_some() {
+                                not_rebuilt += 1;
+                            }
+                            previous = Some(again);
+                        }
+                        (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}"),
+                        (a, b) => panic!("{what}: {a:?} against {b:?}"),
+                    }
+                }
+            }
+        }
+        assert!(
+            rebuilt > 2000 && not_rebuilt * 100 <= rebuilt,
+            "{rebuilt} rebuilt, {not_rebuilt} built afresh after a mode that could be"
+        );
+    }
 }

@@ -75,6 +75,10 @@ pub(crate) struct Mode {
     pub(crate) switch_of_w: Option<f64>,
     /// The nonzero responses as the pieces walk them (see [`Mode::prepared`]).
     pub(crate) lists: Lists,
+    /// What the mode's eigen-decomposition leaves that does not depend on ω, where it was
+    /// built by one (`linear.rs`), so that the next ω of a sweep rebuilds it from there
+    /// (`linear::rebuild`); `None` for a mode built the robust way.
+    pub(crate) eigen: Option<Box<super::linear::Eigen>>,
 }
 
 /// A mode's responses where they are not zero, in the orders its pieces read them: built
@@ -249,6 +253,15 @@ impl Mode {
     /// switching function's response is ±w's exactly ([`Mode::switch_of_w`]), and the list
     /// of what a piece's start computes ([`Restart`]).
     pub(crate) fn prepared(mut self) -> Self {
+        self.restart_lists();
+        self.sensitivity_lists();
+        self
+    }
+
+    /// Whether the switching function's response is ±w's exactly ([`Mode::switch_of_w`]),
+    /// and the list of what a piece's start computes ([`Restart`]): the lists that change
+    /// with ω (`linear::rebuild` remakes them, in the vectors they already have).
+    pub(crate) fn restart_lists(&mut self) {
         let r = &self.response;
         self.switch_of_w = [1.0, -1.0].into_iter().find(|&s| {
             (0..SOURCES).all(|slot| {
@@ -264,8 +277,12 @@ impl Mode {
         let block = |o: usize| &r.data[o * SOURCES * n..(o + 1) * SOURCES * n];
         // Sized for the densest case at once: growing them a push at a time reallocated
         // each several times, for every mode a sweep builds.
-        let mut restart = Vec::with_capacity(OUTPUTS * n);
-        let mut sources = Vec::with_capacity(OUTPUTS * n * HARM);
+        let mut restart = std::mem::take(&mut self.lists.restart);
+        let mut sources = std::mem::take(&mut self.lists.restart_sources);
+        restart.clear();
+        sources.clear();
+        restart.reserve(OUTPUTS * n);
+        sources.reserve(OUTPUTS * n * HARM);
         for o in 0..OUTPUTS {
             if o == G && self.switch_of_w.is_some() {
                 continue;
@@ -292,6 +309,65 @@ impl Mode {
             }
         }
         (self.lists.restart, self.lists.restart_sources) = (restart, sources);
+    }
+
+    /// The restart list of a mode whose responses changed in the harmonic source's slot only
+    /// (`linear::rebuild`), `harmonic` the terms that slot's are nonzero on now (as
+    /// [`Mode::harmonic_terms`] gives them): where the list keeps the same entries (the
+    /// switching function as much ±w's as before, and every entry that is there for its
+    /// harmonic coefficient alone still has one, and no other coefficient has gained one),
+    /// each entry's harmonic coefficient is taken again, in place; else the lists are made
+    /// afresh. The same list either way, to the bit.
+    pub(crate) fn refresh_harmonic(&mut self, harmonic: &[u64; OUTPUTS]) {
+        let r = &self.response;
+        let switch = [1.0, -1.0].into_iter().find(|&s| {
+            (0..SOURCES).all(|slot| {
+                r[(G, slot)]
+                    .iter()
+                    .zip(&r[(W, slot)])
+                    .all(|(g, w)| *g == *w * s)
+            })
+        });
+        let n = self.basis.len();
+        let mut same = switch == self.switch_of_w;
+        let mut listed = [0u64; OUTPUTS];
+        for entry in &self.lists.restart {
+            let (o, t) = (entry.at / n, entry.at % n);
+            listed[o] |= 1 << t;
+            let harmonic_only = entry.sources == 0 && entry.constant == ZERO;
+            same &= !harmonic_only || harmonic[o] & 1 << t != 0;
+        }
+        for (o, (&now, &listed)) in harmonic.iter().zip(&listed).enumerate() {
+            let skipped = o == G && switch.is_some();
+            same &= skipped || now & !listed == 0;
+        }
+        if !same {
+            self.restart_lists();
+            return;
+        }
+        for entry in &mut self.lists.restart {
+            let (o, t) = (entry.at / n, entry.at % n);
+            entry.harmonic = r.data[(o * SOURCES + HARM) * n + t];
+        }
+    }
+
+    /// For each output, the terms its response to the harmonic source is nonzero on, as bits.
+    pub(crate) fn harmonic_terms(&self) -> [u64; OUTPUTS] {
+        let mut bits = [0u64; OUTPUTS];
+        for (o, bits) in bits.iter_mut().enumerate() {
+            for (t, c) in self.response[(o, HARM)].iter().enumerate() {
+                *bits |= u64::from(*c != ZERO) << t;
+            }
+        }
+        bits
+    }
+
+    /// The lists `Piece::sensitivity` reads: the responses to the coordinates, which do not
+    /// change with ω.
+    fn sensitivity_lists(&mut self) {
+        let r = &self.response;
+        let n = self.basis.len();
+        let block = |o: usize| &r.data[o * SOURCES * n..(o + 1) * SOURCES * n];
         let mut terms = Vec::with_capacity(OUTPUTS * HARM * self.half.len());
         // w's sensitivity is never asked for (the switching function's stands for it).
         for o in [U1, U2, V1, V2, G] {
@@ -310,7 +386,6 @@ impl Mode {
             }
         }
         self.lists.sensitivity_terms = terms;
-        self
     }
 
     /// e^{νσ} for every node: one complex exponential per conjugate pair, none for ν = 0.

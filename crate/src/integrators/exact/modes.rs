@@ -319,6 +319,7 @@ impl Builder {
             scan,
             switch_of_w: None,
             lists: Default::default(),
+            eigen: None,
         }
         .prepared())
     }
@@ -344,6 +345,12 @@ fn plain(row: [f64; 4]) -> ([f64; 4], C64, f64) {
 /// The free mode: mass 1 an oscillator under a·sin ωt, mass 2 relaxing under f2; coordinates
 /// (u1, u2, v1, v2); left where v1 − v2 turns positive.
 pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
+    free_reusing(p, omega, None)
+}
+
+/// The free mode, rebuilt from `previous` (the free mode of the same parameters at another ω)
+/// where it can be (see [`linear_or_robust`]).
+pub(crate) fn free_reusing(p: &Params, omega: f64, previous: Option<Mode>) -> Result<Mode, Error> {
     let k = p.n1 * p.n1;
     let coordinates = [
         plain(PICK[0]),
@@ -367,9 +374,30 @@ pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
         direct_harmonic: [ZERO; OUTPUTS],
         direct_constant: [0.0; OUTPUTS],
     };
-    match linear::build(&lin, Kind::Free, coordinates, p, omega) {
+    linear_or_robust(&lin, Kind::Free, coordinates, (p, omega), previous, || {
+        free_robust(p, omega)
+    })
+}
+
+/// The mode by `linear.rs`: rebuilt from `previous` (the same mode at another ω) where
+/// `linear::rebuild` can, else built afresh; and where the exponents are too close for the
+/// eigen-decomposition, by `robust`.
+fn linear_or_robust(
+    lin: &Linear,
+    kind: Kind,
+    coordinates: [([f64; 4], C64, f64); 4],
+    (p, omega): (&Params, f64),
+    previous: Option<Mode>,
+    robust: impl FnOnce() -> Result<Mode, Error>,
+) -> Result<Mode, Error> {
+    if let Some(mut mode) = previous {
+        if linear::rebuild(&mut mode, lin, kind, coordinates, p, omega) {
+            return Ok(mode);
+        }
+    }
+    match linear::build(lin, kind, coordinates, p, omega) {
         Some(mode) => Ok(mode),
-        None => free_robust(p, omega),
+        None => robust(),
     }
 }
 
@@ -407,7 +435,17 @@ pub(crate) fn free_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
 
 /// The locked mode of the ideal clutch: one body of mass 1 + μ with velocity v; coordinates
 /// (u1, u2, v, —); left where the contact force N = μ·dv/dt + h2·v − f2 turns negative.
+#[cfg(test)]
 pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
+    locked_reusing(p, omega, None)
+}
+
+/// The locked mode, rebuilt from `previous` (the same mode at another ω) where it can be.
+pub(crate) fn locked_reusing(
+    p: &Params,
+    omega: f64,
+    previous: Option<Mode>,
+) -> Result<Mode, Error> {
     let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
     let mut rows = [[0.0; 3]; OUTPUTS];
     rows[U1] = [1.0, 0.0, 0.0];
@@ -428,10 +466,15 @@ pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
         direct_harmonic,
         direct_constant,
     };
-    match linear::build(&lin, Kind::Locked, locked_coordinates(p), p, omega) {
-        Some(mode) => Ok(mode),
-        None => locked_robust(p, omega),
-    }
+    let coordinates = locked_coordinates(p);
+    linear_or_robust(
+        &lin,
+        Kind::Locked,
+        coordinates,
+        (p, omega),
+        previous,
+        || locked_robust(p, omega),
+    )
 }
 
 /// The locked mode's coordinates: u1, u2 and v, the momentum average (so that a state a
@@ -483,11 +526,23 @@ pub(crate) fn locked_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
 /// l_1) the left eigenvector on (u1, V, w, sin, cos, 1), η = l·z obeys η' = x_f·η exactly, and
 /// (u1, V) is a two-coordinate block driven by η, the load and f2; w = η − l·(the rest).
 /// Coordinates (u1, u2, V, η); left where w turns negative.
+#[cfg(test)]
 pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
+    engaged_reusing(p, omega, None)
+}
+
+/// The engaged mode, rebuilt from `previous` (the same mode at another ω) where it can be.
+pub(crate) fn engaged_reusing(
+    p: &Params,
+    omega: f64,
+    previous: Option<Mode>,
+) -> Result<Mode, Error> {
     if p.lambda == 0.0 {
         // No coupling: the free mode's motion, engaged or not, and left where w turns negative.
         let mut mode = free(p, omega)?;
         mode.kind = Kind::Engaged;
+        // Its responses are no longer the free mode's eigen-decomposition's: never rebuilt.
+        mode.eigen = None;
         mode.response.copy_output(W, G);
         return Ok(mode.prepared());
     }
@@ -523,10 +578,14 @@ pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
         direct_harmonic,
         direct_constant,
     };
-    match linear::build(&lin, Kind::Engaged, f.coordinates(p), p, omega) {
-        Some(mode) => Ok(mode),
-        None => engaged_robust_with(p, omega, &f),
-    }
+    linear_or_robust(
+        &lin,
+        Kind::Engaged,
+        f.coordinates(p),
+        (p, omega),
+        previous,
+        || engaged_robust_with(p, omega, &f),
+    )
 }
 
 /// The engaged mode's split into its fast relative motion and the slow rest.
