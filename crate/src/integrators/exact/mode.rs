@@ -262,15 +262,8 @@ impl Mode {
     /// and the list of what a piece's start computes ([`Restart`]): the lists that change
     /// with ω (`linear::rebuild` remakes them, in the vectors they already have).
     pub(crate) fn restart_lists(&mut self) {
+        self.switch_of_w = self.switch_function_of_w();
         let r = &self.response;
-        self.switch_of_w = [1.0, -1.0].into_iter().find(|&s| {
-            (0..SOURCES).all(|slot| {
-                r[(G, slot)]
-                    .iter()
-                    .zip(&r[(W, slot)])
-                    .all(|(g, w)| *g == *w * s)
-            })
-        });
         let n = self.basis.len();
         // One output's responses to every source, slot after slot (`Response`'s layout),
         // read straight from the block: this runs twice for every ω a sweep visits.
@@ -320,14 +313,7 @@ impl Mode {
     /// afresh. The same list either way, to the bit.
     pub(crate) fn refresh_harmonic(&mut self, harmonic: &[u64; OUTPUTS]) {
         let r = &self.response;
-        let switch = [1.0, -1.0].into_iter().find(|&s| {
-            (0..SOURCES).all(|slot| {
-                r[(G, slot)]
-                    .iter()
-                    .zip(&r[(W, slot)])
-                    .all(|(g, w)| *g == *w * s)
-            })
-        });
+        let switch = self.switch_function_of_w();
         let n = self.basis.len();
         let mut same = switch == self.switch_of_w;
         let mut listed = [0u64; OUTPUTS];
@@ -349,6 +335,20 @@ impl Mode {
             let (o, t) = (entry.at / n, entry.at % n);
             entry.harmonic = r.data[(o * SOURCES + HARM) * n + t];
         }
+    }
+
+    /// s where the switching function's response is s times w's, term by term and to the bit
+    /// (see [`Mode::switch_of_w`]).
+    fn switch_function_of_w(&self) -> Option<f64> {
+        let r = &self.response;
+        [1.0, -1.0].into_iter().find(|&s| {
+            (0..SOURCES).all(|slot| {
+                r[(G, slot)]
+                    .iter()
+                    .zip(&r[(W, slot)])
+                    .all(|(g, w)| *g == *w * s)
+            })
+        })
     }
 
     /// For each output, the terms its response to the harmonic source is nonzero on, as bits.
