@@ -48,6 +48,21 @@ pub fn sensible() -> Vec<(&'static str, Params)> {
     ]
 }
 
+/// The paper's values with one parameter at an edge of its range, where a mode's exponents
+/// meet each other or the load's ±iω (so that the exact modes take their robust way, or a
+/// coupling vanishes or stiffens): what the exact method must survive besides [`sensible`].
+pub fn degenerate() -> Vec<(&'static str, Params)> {
+    let p = paper();
+    vec![
+        ("undamped resonance", Params { h1: 0.0, ..p }),
+        ("no spring", Params { n1: 0.0, ..p }),
+        ("no friction on mass 2", Params { h2: 0.0, ..p }),
+        ("no coupling", Params { lambda: 0.0, ..p }),
+        ("stiff coupling", Params { lambda: 1e9, ..p }),
+        ("critical damping", Params { h1: 2.0, ..p }),
+    ]
+}
+
 /// The steady response of mass 1 without coupling (λ = 0): u1 = X sin(ωt − φ) with
 /// X = a / √((n1² − ω²)² + (h1ω)²) and tan φ = h1ω / (n1² − ω²). Returns (X, φ).
 pub fn free_oscillator(params: &Params, omega: f64) -> (f64, f64) {

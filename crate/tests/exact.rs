@@ -6,7 +6,7 @@
 //! each point's answer as it is computed alone.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
-use vibromotor::known::{paper, sensible};
+use vibromotor::known::{degenerate, paper, sensible};
 use vibromotor::{
     characteristics, history, sweep, Characteristics, Grid, Method, Model, Params, Settings,
 };
@@ -486,17 +486,15 @@ fn a_component_far_off_its_motion_settles_at_its_resolution() {
 
 /// A sweep hands each ω's modes to the next ω, which rebuilds them from what does not depend on
 /// ω: every point is the one computed alone, to the bit, for both models, over the sensible
-/// sets and through the resonances of mass 1 (ω = 1 undamped, where the robust construction
-/// takes over and gives the mode back).
+/// and the degenerate sets (through the resonance of mass 1 at ω = 1 undamped, where the
+/// robust construction takes over and gives the mode back).
 #[test]
 fn a_sweep_gives_each_point_as_it_is_computed_alone() {
-    let p = paper();
     let mut sets = sensible();
-    sets.extend([
-        ("paper", p),
-        ("undamped resonance", Params { h1: 0.0, ..p }),
-        ("no coupling", Params { lambda: 0.0, ..p }),
-    ]);
+    sets.push(("paper", paper()));
+    // A steady state needs the spring and mass 2's friction (without them the search runs
+    // to its period limit at every ω).
+    sets.extend(degenerate().into_iter().filter(|(_, p)| p.n1 > 0.0 && p.h2 > 0.0));
     let grid = Grid {
         omega_min: 0.05,
         omega_max: 5.0,

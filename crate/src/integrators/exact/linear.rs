@@ -370,7 +370,7 @@ pub(crate) fn rebuild(
 mod tests {
     use super::super::modes::{engaged_reusing, free_reusing, locked_reusing};
     use super::*;
-    use crate::known::{paper, sensible};
+    use crate::known::{degenerate, paper, sensible};
     use crate::model::error::Error;
 
     type Reusing = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
@@ -383,17 +383,9 @@ mod tests {
     /// must be rebuilt, or the test would test nothing (and the sweeps gain nothing).
     #[test]
     fn a_rebuilt_mode_is_the_mode_built_afresh() {
-        let p = paper();
         let mut sets = sensible();
-        sets.extend([
-            ("paper", p),
-            ("undamped resonance", Params { h1: 0.0, ..p }),
-            ("no spring", Params { n1: 0.0, ..p }),
-            ("no friction on mass 2", Params { h2: 0.0, ..p }),
-            ("no coupling", Params { lambda: 0.0, ..p }),
-            ("stiff coupling", Params { lambda: 1e9, ..p }),
-            ("critical damping", Params { h1: 2.0, ..p }),
-        ]);
+        sets.push(("paper", paper()));
+        sets.extend(degenerate());
         // A geometric grid, then back through the resonances of mass 1 (ω = 1) and of the
         // locked masses (1/√3 at the paper's μ).
         let mut omegas: Vec<f64> = (0..70).map(|i| 0.05 * 1.07f64.powi(i)).collect();
