@@ -5,7 +5,9 @@
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use proptest::prelude::*;
-use vibromotor::{characteristics, history, Initial, Method, Model, Params, Settings};
+use vibromotor::{
+    characteristics, history, sweep_omegas, Initial, Method, Model, Params, Settings,
+};
 
 /// Parameters a user can set on the page, kept where the default step budget suffices: λ up to
 /// 500 at μ ≥ 0.2 needs at most about 2·10⁵ steps per period at ω ≥ 0.1.
@@ -130,5 +132,36 @@ proptest! {
             prop_assert!(series.iter().all(|v| v.is_finite()));
         }
         prop_assert_eq!((h.u1[0], h.v1[0]), (p.initial.u1, if model == Model::Clutch { h.v1[0] } else { p.initial.v1 }));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// An exact sweep, which rebuilds each ω's modes from the last ω's (`linear::rebuild`),
+    /// gives every point as it is computed alone, to the bit: over the page's parameters, a
+    /// stiff coupling too, and ω in any order (each rebuild starts from whatever ω came before).
+    #[test]
+    fn an_exact_sweep_gives_each_point_as_computed_alone(
+        p in valid_params(),
+        stiff in prop_oneof![Just(None), (2.0..9.0f64).prop_map(|e| Some(10f64.powf(e)))],
+        omegas in proptest::collection::vec(0.1..5.0f64, 2..7),
+        model in model(),
+    ) {
+        let p = Params { lambda: stiff.unwrap_or(p.lambda), ..p };
+        let s = Settings { model, method: Method::Exact, ..Settings::default() };
+        let swept = sweep_omegas(&p, &omegas, &s).unwrap();
+        for (i, &omega) in omegas.iter().enumerate() {
+            let alone = characteristics(&p, omega, &s).unwrap();
+            for (what, a, b) in [
+                ("mean_v2", swept.mean_v2[i], alone.mean_v2),
+                ("a_v", swept.a_v[i], alone.a_v),
+                ("eta", swept.eta[i], alone.eta),
+                ("energy_residual", swept.energy_residual[i], alone.energy_residual),
+            ] {
+                prop_assert_eq!(a.to_bits(), b.to_bits(), "{} at ω = {}: {:e} against {:e}", what, omega, a, b);
+            }
+            prop_assert_eq!(swept.periods[i], alone.periods);
+        }
     }
 }
