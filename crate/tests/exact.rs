@@ -494,7 +494,11 @@ fn a_sweep_gives_each_point_as_it_is_computed_alone() {
     sets.push(("paper", paper()));
     // A steady state needs the spring and mass 2's friction (without them the search runs
     // to its period limit at every ω).
-    sets.extend(degenerate().into_iter().filter(|(_, p)| p.n1 > 0.0 && p.h2 > 0.0));
+    sets.extend(
+        degenerate()
+            .into_iter()
+            .filter(|(_, p)| p.n1 > 0.0 && p.h2 > 0.0),
+    );
     let grid = Grid {
         omega_min: 0.05,
         omega_max: 5.0,
