@@ -9,7 +9,7 @@ use nalgebra::{Matrix2, Matrix3};
 
 use super::expoly::{Nodes, C64};
 use super::mode::{
-    Kind, Mode, Response, CONST, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W,
+    Eigen, Kind, Mode, Response, CONST, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W,
 };
 use crate::model::params::Params;
 
@@ -52,25 +52,6 @@ pub(crate) fn quadratic_roots(trace: f64, det: f64) -> [C64; 2] {
         let im = 0.5 * (-disc).sqrt();
         [C64::new(0.5 * trace, im), C64::new(0.5 * trace, -im)]
     }
-}
-
-/// What a mode built by [`build`] keeps of its eigen-decomposition for [`rebuild`]: the
-/// parts that do not depend on ω, and the parameters they came from.
-#[derive(Debug, Clone)]
-pub(crate) struct Eigen {
-    /// The parameters the kept numbers came from, to the bit: the mode's matrix, its outputs'
-    /// rows, its constant inputs and its coordinates' rows depend on them alone, not on ω
-    /// (test `a_rebuilt_mode_is_the_mode_built_afresh`).
-    from: [u64; 7],
-    /// The mode's matrix's eigenvalues, the inverse of its eigenvector matrix, and each
-    /// output's part along each eigenvector.
-    lambda: [C64; 3],
-    inverse: Matrix3<C64>,
-    along: [[C64; 3]; OUTPUTS],
-    /// The nodes of the eigenvalues, of iω (−iω the next) and of zero.
-    lam: [usize; 3],
-    n_iw: usize,
-    n_zero: usize,
 }
 
 /// The bits of the parameters a mode's matrix, outputs and constant inputs come from.
@@ -364,78 +345,4 @@ pub(crate) fn rebuild(
     mode.refresh_harmonic(&harmonic);
     mode.eigen = Some(e);
     true
-}
-
-#[cfg(test)]
-mod tests {
-    use super::super::modes::{engaged_reusing, free_reusing, locked_reusing};
-    use super::*;
-    use crate::known::{degenerate, paper, sensible};
-    use crate::model::error::Error;
-
-    type Reusing = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
-
-    /// Each mode, at one ω after another and from the one before where it can be, is the mode
-    /// built afresh at that ω, to the bit (Debug's shortest round-trip digits of every field);
-    /// across resonances (where the robust way takes over and gives the mode back) and the
-    /// degenerate parameters. The rebuilt ones are told by their basis's buffer, which a
-    /// rebuilt mode keeps: nearly every mode the eigen-decomposition builds after one it built
-    /// must be rebuilt, or the test would test nothing (and the sweeps gain nothing).
-    #[test]
-    fn a_rebuilt_mode_is_the_mode_built_afresh() {
-        let mut sets = sensible();
-        sets.push(("paper", paper()));
-        sets.extend(degenerate());
-        // A geometric grid, then back through the resonances of mass 1 (ω = 1) and of the
-        // locked masses (1/√3 at the paper's μ).
-        let mut omegas: Vec<f64> = (0..70).map(|i| 0.05 * 1.07f64.powi(i)).collect();
-        omegas.extend([
-            1.2,
-            1.0 + 1e-3,
-            1.0,
-            1.0 - 1e-3,
-            0.7,
-            1.0 / 3f64.sqrt(),
-            0.5,
-        ]);
-        let kinds: [(&str, Reusing); 3] = [
-            ("free", free_reusing),
-            ("engaged", engaged_reusing),
-            ("locked", locked_reusing),
-        ];
-        let (mut rebuilt, mut not_rebuilt) = (0, 0);
-        for (name, p) in &sets {
-            for (kind, reusing) in kinds {
-                let mut previous: Option<Mode> = None;
-                for &omega in &omegas {
-                    // A mode the linear way after one the linear way: rebuilt, unless the
-                    // harmonic responses' pattern of zeros moved (not on this grid).
-                    let kept = previous
-                        .as_ref()
-                        .filter(|m| m.eigen.is_some())
-                        .map(|m| m.basis.as_ptr());
-                    let fresh = reusing(p, omega, None);
-                    let again = reusing(p, omega, previous.take());
-                    let what = format!("{name}, {kind} mode, ω = {omega}");
-                    match (fresh, again) {
-                        (Ok(fresh), Ok(again)) => {
-                            assert_eq!(format!("{fresh:?}"), format!("{again:?}"), "{what}");
-                            if kept == Some(again.basis.as_ptr()) {
-                                rebuilt += 1;
-                            } else if kept.is_some() && again.eigen.is_some() {
-                                not_rebuilt += 1;
-                            }
-                            previous = Some(again);
-                        }
-                        (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}"),
-                        (a, b) => panic!("{what}: {a:?} against {b:?}"),
-                    }
-                }
-            }
-        }
-        assert!(
-            rebuilt > 2000 && not_rebuilt * 100 <= rebuilt,
-            "{rebuilt} rebuilt, {not_rebuilt} built afresh after a mode that could be"
-        );
-    }
 }

@@ -2,6 +2,8 @@
 //! to each source (the mode's coordinates, the harmonic input, the constant input) as
 //! coefficients over that basis. Built by `modes.rs` (robustly) or `linear.rs` (fast).
 
+use nalgebra::Matrix3;
+
 use super::expoly::{Nodes, C64};
 
 const ZERO: C64 = C64::new(0.0, 0.0);
@@ -78,7 +80,26 @@ pub(crate) struct Mode {
     /// What the mode's eigen-decomposition leaves that does not depend on ω, where it was
     /// built by one (`linear.rs`), so that the next ω of a sweep rebuilds it from there
     /// (`linear::rebuild`); `None` for a mode built the robust way.
-    pub(crate) eigen: Option<Box<super::linear::Eigen>>,
+    pub(crate) eigen: Option<Box<Eigen>>,
+}
+
+/// What a mode built by `linear::build` keeps of its eigen-decomposition for `linear::rebuild`: the
+/// parts that do not depend on ω, and the parameters they came from.
+#[derive(Debug, Clone)]
+pub(crate) struct Eigen {
+    /// The parameters the kept numbers came from, to the bit: the mode's matrix, its outputs'
+    /// rows, its constant inputs and its coordinates' rows depend on them alone, not on ω
+    /// (test `a_rebuilt_mode_is_the_mode_built_afresh`).
+    pub(crate) from: [u64; 7],
+    /// The mode's matrix's eigenvalues, the inverse of its eigenvector matrix, and each
+    /// output's part along each eigenvector.
+    pub(crate) lambda: [C64; 3],
+    pub(crate) inverse: Matrix3<C64>,
+    pub(crate) along: [[C64; 3]; OUTPUTS],
+    /// The nodes of the eigenvalues, of iω (−iω the next) and of zero.
+    pub(crate) lam: [usize; 3],
+    pub(crate) n_iw: usize,
+    pub(crate) n_zero: usize,
 }
 
 /// A mode's responses where they are not zero, in the orders its pieces read them: built

@@ -712,6 +712,73 @@ fn engaged_robust_with(p: &Params, omega: f64, f: &Deflation) -> Result<Mode, Er
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::known::{degenerate, paper, sensible};
+
+    type Reusing = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
+
+    /// Each mode, at one ω after another and from the one before where it can be, is the mode
+    /// built afresh at that ω, to the bit (Debug's shortest round-trip digits of every field);
+    /// across resonances (where the robust way takes over and gives the mode back) and the
+    /// degenerate parameters. The rebuilt ones are told by their basis's buffer, which a
+    /// rebuilt mode keeps: nearly every mode the eigen-decomposition builds after one it built
+    /// must be rebuilt, or the test would test nothing (and the sweeps gain nothing).
+    #[test]
+    fn a_rebuilt_mode_is_the_mode_built_afresh() {
+        let mut sets = sensible();
+        sets.push(("paper", paper()));
+        sets.extend(degenerate());
+        // A geometric grid, then back through the resonances of mass 1 (ω = 1) and of the
+        // locked masses (1/√3 at the paper's μ).
+        let mut omegas: Vec<f64> = (0..70).map(|i| 0.05 * 1.07f64.powi(i)).collect();
+        omegas.extend([
+            1.2,
+            1.0 + 1e-3,
+            1.0,
+            1.0 - 1e-3,
+            0.7,
+            1.0 / 3f64.sqrt(),
+            0.5,
+        ]);
+        let kinds: [(&str, Reusing); 3] = [
+            ("free", free_reusing),
+            ("engaged", engaged_reusing),
+            ("locked", locked_reusing),
+        ];
+        let (mut rebuilt, mut not_rebuilt) = (0, 0);
+        for (name, p) in &sets {
+            for (kind, reusing) in kinds {
+                let mut previous: Option<Mode> = None;
+                for &omega in &omegas {
+                    // A mode the linear way after one the linear way: rebuilt, unless the
+                    // harmonic responses' pattern of zeros moved (not on this grid).
+                    let kept = previous
+                        .as_ref()
+                        .filter(|m| m.eigen.is_some())
+                        .map(|m| m.basis.as_ptr());
+                    let fresh = reusing(p, omega, None);
+                    let again = reusing(p, omega, previous.take());
+                    let what = format!("{name}, {kind} mode, ω = {omega}");
+                    match (fresh, again) {
+                        (Ok(fresh), Ok(again)) => {
+                            assert_eq!(format!("{fresh:?}"), format!("{again:?}"), "{what}");
+                            if kept == Some(again.basis.as_ptr()) {
+                                rebuilt += 1;
+                            } else if kept.is_some() && again.eigen.is_some() {
+                                not_rebuilt += 1;
+                            }
+                            previous = Some(again);
+                        }
+                        (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{what}"),
+                        (a, b) => panic!("{what}: {a:?} against {b:?}"),
+                    }
+                }
+            }
+        }
+        assert!(
+            rebuilt > 2000 && not_rebuilt * 100 <= rebuilt,
+            "{rebuilt} rebuilt, {not_rebuilt} built afresh after a mode that could be"
+        );
+    }
 
     #[test]
     fn cubic_roots_are_accurate_for_a_stiff_coupling() {
