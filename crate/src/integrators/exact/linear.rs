@@ -135,9 +135,9 @@ fn too_close(lambda: &[C64], omega: f64) -> bool {
     false
 }
 
-/// The longest step at which the switching function is sampled: half the shortest time of
-/// the mode's fastest oscillation (its eigenvalues', the load's, mass 1's own), and at most a
-/// sixteenth of the period.
+/// The longest step at which the switching function is sampled: 0.5 over the fastest angular
+/// frequency among the mode's eigenvalues', the load's and mass 1's own (a twelfth of its
+/// oscillation), and at most a sixteenth of the period.
 fn scan(lambda: &[C64], params: &Params, omega: f64) -> f64 {
     let period = 2.0 * std::f64::consts::PI / omega;
     let fastest = lambda
