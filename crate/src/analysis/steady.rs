@@ -538,7 +538,7 @@ mod tests {
         let mut mattered = false;
         for (name, params) in [("paper", paper()), ("λ = 1e6", stiff)] {
             for omega in [0.3, 1.0, 2.2] {
-                let exact = Exact::new(&params, omega, &settings).unwrap();
+                let exact = Exact::new(&params, omega, &settings, None).unwrap();
                 let period = 2.0 * std::f64::consts::PI / omega;
                 let of = |sums: &Integrals, drift: f64| {
                     Characteristics::from_period(&params, omega, sums, drift, f64::NAN, 0, 0.0)

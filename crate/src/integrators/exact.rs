@@ -138,15 +138,10 @@ fn accumulate(acc: &mut [f64; 3], row: [f64; 3]) {
 impl Exact {
     /// Validates the input and solves both modes for this ω. The grid has `steps` per period
     /// from the settings' dt when one is given (T/dt rounded up), else one step per period.
-    #[cfg(test)]
-    pub(crate) fn new(params: &Params, omega: f64, settings: &Settings) -> Result<Self, Error> {
-        Self::reusing(params, omega, settings, None)
-    }
-
-    /// As [`Exact::new`], the modes rebuilt from `previous`'s (an exact integrator at another
-    /// ω) where they can be (`linear::rebuild`: the same numbers to the bit, in a fraction of
-    /// the time); a sweep or a map's row hands each ω's integrator to the next.
-    pub(crate) fn reusing(
+    /// The modes are rebuilt from `previous`'s (an exact integrator at another ω) where they
+    /// can be (`linear::rebuild`: the same numbers to the bit, in a fraction of the time); a
+    /// sweep or a map's row hands each ω's integrator to the next.
+    pub(crate) fn new(
         params: &Params,
         omega: f64,
         settings: &Settings,
@@ -168,10 +163,10 @@ impl Exact {
             None => [None, None],
         };
         let coupled = match settings.model {
-            Model::Penalty => modes::engaged_reusing(params, omega, old_coupled)?,
-            Model::Clutch => modes::locked_reusing(params, omega, old_coupled)?,
+            Model::Penalty => modes::engaged(params, omega, old_coupled)?,
+            Model::Clutch => modes::locked(params, omega, old_coupled)?,
         };
-        let free = modes::free_reusing(params, omega, old_free)?;
+        let free = modes::free(params, omega, old_free)?;
         // The switch search samples every `scan` of a period: at an ω so small that a period
         // needs more samples than Newmark may take steps (2π/ω overflows at ω ≈ 1e-308), one
         // period would never end, and the step budget is only checked between periods.

@@ -32,7 +32,7 @@ pub(crate) fn run<T: Task>(
 
 /// What one ω's integrator leaves for the next ω's in a sweep or a map's row: the exact
 /// integrator, whose modes the next rebuilds from it where the parameters and the model are
-/// the same (see `exact::Exact::reusing`).
+/// the same (see `exact::Exact::new`).
 #[derive(Default)]
 pub(crate) struct Reuse {
     exact: Option<Exact>,
@@ -50,7 +50,7 @@ pub(crate) fn run_reusing<T: Task>(
         let previous = reuse.exact.take();
         let exact = reuse
             .exact
-            .insert(Exact::reusing(params, omega, settings, previous)?);
+            .insert(Exact::new(params, omega, settings, previous)?);
         return task.run(exact);
     }
     match settings.model {

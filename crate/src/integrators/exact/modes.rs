@@ -343,14 +343,9 @@ fn plain(row: [f64; 4]) -> ([f64; 4], C64, f64) {
 }
 
 /// The free mode: mass 1 an oscillator under a·sin ωt, mass 2 relaxing under f2; coordinates
-/// (u1, u2, v1, v2); left where v1 − v2 turns positive.
-pub(crate) fn free(p: &Params, omega: f64) -> Result<Mode, Error> {
-    free_reusing(p, omega, None)
-}
-
-/// The free mode, rebuilt from `previous` (the free mode of the same parameters at another ω)
-/// where it can be (see [`linear_or_robust`]).
-pub(crate) fn free_reusing(p: &Params, omega: f64, previous: Option<Mode>) -> Result<Mode, Error> {
+/// (u1, u2, v1, v2); left where v1 − v2 turns positive. Rebuilt from `previous` (the free
+/// mode at another ω) where it can be (see [`linear_or_robust`]).
+pub(crate) fn free(p: &Params, omega: f64, previous: Option<Mode>) -> Result<Mode, Error> {
     let k = p.n1 * p.n1;
     let coordinates = [
         plain(PICK[0]),
@@ -435,17 +430,8 @@ pub(crate) fn free_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
 
 /// The locked mode of the ideal clutch: one body of mass 1 + μ with velocity v; coordinates
 /// (u1, u2, v, —); left where the contact force N = μ·dv/dt + h2·v − f2 turns negative.
-#[cfg(test)]
-pub(crate) fn locked(p: &Params, omega: f64) -> Result<Mode, Error> {
-    locked_reusing(p, omega, None)
-}
-
-/// The locked mode, rebuilt from `previous` (the same mode at another ω) where it can be.
-pub(crate) fn locked_reusing(
-    p: &Params,
-    omega: f64,
-    previous: Option<Mode>,
-) -> Result<Mode, Error> {
+/// Rebuilt from `previous` (the locked mode at another ω) where it can be.
+pub(crate) fn locked(p: &Params, omega: f64, previous: Option<Mode>) -> Result<Mode, Error> {
     let (k, m) = (p.n1 * p.n1, 1.0 + p.mu);
     let mut rows = [[0.0; 3]; OUTPUTS];
     rows[U1] = [1.0, 0.0, 0.0];
@@ -525,21 +511,12 @@ pub(crate) fn locked_robust(p: &Params, omega: f64) -> Result<Mode, Error> {
 /// With x_f its real eigenvalue best separated from the others and l = (l_u, l_V, 1, l_s, l_c,
 /// l_1) the left eigenvector on (u1, V, w, sin, cos, 1), η = l·z obeys η' = x_f·η exactly, and
 /// (u1, V) is a two-coordinate block driven by η, the load and f2; w = η − l·(the rest).
-/// Coordinates (u1, u2, V, η); left where w turns negative.
-#[cfg(test)]
-pub(crate) fn engaged(p: &Params, omega: f64) -> Result<Mode, Error> {
-    engaged_reusing(p, omega, None)
-}
-
-/// The engaged mode, rebuilt from `previous` (the same mode at another ω) where it can be.
-pub(crate) fn engaged_reusing(
-    p: &Params,
-    omega: f64,
-    previous: Option<Mode>,
-) -> Result<Mode, Error> {
+/// Coordinates (u1, u2, V, η); left where w turns negative. Rebuilt from `previous` (the
+/// engaged mode at another ω) where it can be.
+pub(crate) fn engaged(p: &Params, omega: f64, previous: Option<Mode>) -> Result<Mode, Error> {
     if p.lambda == 0.0 {
         // No coupling: the free mode's motion, engaged or not, and left where w turns negative.
-        let mut mode = free(p, omega)?;
+        let mut mode = free(p, omega, None)?;
         mode.kind = Kind::Engaged;
         // Its responses are no longer the free mode's eigen-decomposition's: never rebuilt.
         mode.eigen = None;

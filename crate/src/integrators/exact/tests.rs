@@ -26,7 +26,7 @@ fn jacobian_error(model: Model, omega: f64) -> f64 {
         method: crate::model::settings::Method::Exact,
         ..Settings::default()
     };
-    let exact = Exact::new(&paper(), omega, &s).unwrap();
+    let exact = Exact::new(&paper(), omega, &s, None).unwrap();
     let mut x = exact.initial();
     for _ in 0..40 {
         exact.period(&mut x, &mut Integrals::default(), None);
@@ -65,7 +65,7 @@ fn the_switching_function_is_taken_from_w_where_it_is_w() {
         ..Settings::default()
     };
     for omega in [0.1, 1.0, 3.0] {
-        let penalty = Exact::new(&paper(), omega, &s(Model::Penalty)).unwrap();
+        let penalty = Exact::new(&paper(), omega, &s(Model::Penalty), None).unwrap();
         assert_eq!(
             penalty.modes[0].switch_of_w,
             Some(-1.0),
@@ -76,7 +76,7 @@ fn the_switching_function_is_taken_from_w_where_it_is_w() {
             Some(1.0),
             "engaged, ω = {omega}"
         );
-        let clutch = Exact::new(&paper(), omega, &s(Model::Clutch)).unwrap();
+        let clutch = Exact::new(&paper(), omega, &s(Model::Clutch), None).unwrap();
         assert_eq!(clutch.modes[1].switch_of_w, None, "locked, ω = {omega}");
     }
 }
@@ -91,7 +91,7 @@ fn an_omega_too_small_for_one_period_is_refused() {
     };
     for omega in [5.6e-309, 1e-300] {
         assert!(matches!(
-            Exact::new(&paper(), omega, &s),
+            Exact::new(&paper(), omega, &s, None),
             Err(Error::StepBudget { .. })
         ));
     }
@@ -137,7 +137,7 @@ fn the_recorded_gradients_are_the_periods_derivatives() {
     ];
     for (name, params, eps) in cases {
         for omega in [0.3, 1.0, 2.2] {
-            let exact = Exact::new(&params, omega, &s).unwrap();
+            let exact = Exact::new(&params, omega, &s, None).unwrap();
             let mut x = exact.initial();
             // After two periods the start is well off the orbit; after forty, on it.
             for periods in [2, 40] {
@@ -188,7 +188,7 @@ fn the_recorded_gradients_are_the_periods_derivatives() {
         model: Model::Clutch,
         ..s
     };
-    let exact = Exact::new(&paper(), 1.0, &clutch).unwrap();
+    let exact = Exact::new(&paper(), 1.0, &clutch, None).unwrap();
     let mut j = Jacobian::default();
     j.want_gradients();
     assert!(exact.corrected(&j, [1.0; 3]).is_none());

@@ -4,7 +4,7 @@
 use super::*;
 use crate::known::{degenerate, paper, sensible};
 
-type Reusing = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
+type Build = fn(&Params, f64, Option<Mode>) -> Result<Mode, Error>;
 
 /// Each mode, at one ω after another and from the one before where it can be, is the mode
 /// built afresh at that ω, to the bit (Debug's shortest round-trip digits of every field);
@@ -29,14 +29,10 @@ fn a_rebuilt_mode_is_the_mode_built_afresh() {
         1.0 / 3f64.sqrt(),
         0.5,
     ]);
-    let kinds: [(&str, Reusing); 3] = [
-        ("free", free_reusing),
-        ("engaged", engaged_reusing),
-        ("locked", locked_reusing),
-    ];
+    let kinds: [(&str, Build); 3] = [("free", free), ("engaged", engaged), ("locked", locked)];
     let (mut rebuilt, mut not_rebuilt) = (0, 0);
     for (name, p) in &sets {
-        for (kind, reusing) in kinds {
+        for (kind, build) in kinds {
             let mut previous: Option<Mode> = None;
             for &omega in &omegas {
                 // A mode the linear way after one the linear way: rebuilt, unless the
@@ -45,8 +41,8 @@ fn a_rebuilt_mode_is_the_mode_built_afresh() {
                     .as_ref()
                     .filter(|m| m.eigen.is_some())
                     .map(|m| m.basis.as_ptr());
-                let fresh = reusing(p, omega, None);
-                let again = reusing(p, omega, previous.take());
+                let fresh = build(p, omega, None);
+                let again = build(p, omega, previous.take());
                 let what = format!("{name}, {kind} mode, ω = {omega}");
                 match (fresh, again) {
                     (Ok(fresh), Ok(again)) => {

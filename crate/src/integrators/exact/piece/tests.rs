@@ -132,13 +132,16 @@ fn the_fast_and_the_robust_modes_agree() {
     for (name, p) in sets {
         for omega in [0.2, 0.9, 2.7] {
             let pairs = [
-                (free(&p, omega).unwrap(), free_robust(&p, omega).unwrap()),
                 (
-                    engaged(&p, omega).unwrap(),
+                    free(&p, omega, None).unwrap(),
+                    free_robust(&p, omega).unwrap(),
+                ),
+                (
+                    engaged(&p, omega, None).unwrap(),
                     engaged_robust(&p, omega).unwrap(),
                 ),
                 (
-                    locked(&p, omega).unwrap(),
+                    locked(&p, omega, None).unwrap(),
                     locked_robust(&p, omega).unwrap(),
                 ),
             ];
@@ -188,9 +191,9 @@ fn the_fast_and_the_robust_modes_agree() {
 fn every_mode_solves_its_equations_of_motion() {
     for (name, p, omega) in hard_cases() {
         let modes = [
-            free(&p, omega).unwrap(),
-            engaged(&p, omega).unwrap(),
-            locked(&p, omega).unwrap(),
+            free(&p, omega, None).unwrap(),
+            engaged(&p, omega, None).unwrap(),
+            locked(&p, omega, None).unwrap(),
         ];
         for mode in &modes {
             let t0 = 1.3;
