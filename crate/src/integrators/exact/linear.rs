@@ -9,7 +9,8 @@ use nalgebra::{Matrix2, Matrix3};
 
 use super::expoly::{Nodes, C64};
 use super::mode::{
-    Eigen, Kind, Mode, Response, CONST, HARM, MAX_NODES, MAX_TERMS, OUTPUTS, SOURCES, U2, V1, V2, W,
+    harmonic_terms, Eigen, Kind, Mode, Response, CONST, HARM, MAX_NODES, MAX_TERMS, OUTPUTS,
+    SOURCES, U2, V1, V2, W,
 };
 use crate::model::params::Params;
 
@@ -233,7 +234,7 @@ pub(crate) fn build(
         }
         response[(o, CONST)][n_zero] += C64::new(lin.direct_constant[o], 0.0);
     }
-    let eigen = Eigen {
+    let mut eigen = Eigen {
         from: parameter_bits(params),
         lambda,
         inverse,
@@ -241,12 +242,14 @@ pub(crate) fn build(
         lam,
         n_iw,
         n_zero,
+        harmonic: [0; OUTPUTS],
     };
     harmonic_responses(&mut response, &eigen, d, lin, iw);
     response[(U2, 1)][n_zero] = C64::new(1.0, 0.0);
     for s in 0..SOURCES {
         u2_response(&mut response, &basis, &nodes, n_zero, s);
     }
+    eigen.harmonic = harmonic_terms(&response);
     let conj_node: Vec<usize> = (0..nodes.len())
         .map(|i| {
             let target = nodes.get(i).conj();
@@ -310,7 +313,7 @@ pub(crate) fn rebuild(
     omega: f64,
 ) -> bool {
     let d = lin.d;
-    let Some(e) = mode.eigen.take() else {
+    let Some(mut e) = mode.eigen.take() else {
         return false;
     };
     // Compared bit by bit in a fold, not with `!=` on the arrays, which the wasm build makes a
@@ -324,7 +327,6 @@ pub(crate) fn rebuild(
     let period = 2.0 * std::f64::consts::PI / omega;
     mode.nodes
         .retime(period, &[(e.n_iw, iw), (e.n_iw + 1, -iw)]);
-    let harmonic_before = mode.harmonic_terms();
     for o in 0..OUTPUTS {
         mode.response[(o, HARM)].fill(ZERO);
     }
@@ -333,13 +335,11 @@ pub(crate) fn rebuild(
     // The terms the velocities use, and so the pairs the integrals take, follow from where
     // their responses are nonzero: the same where their harmonic ones are nonzero on the same
     // terms. (Other outputs' may differ: u2's on σ⁰ at zero is a sum that can cancel to 0.)
-    let harmonic = mode.harmonic_terms();
-    if [V1, V2, W]
-        .iter()
-        .any(|&o| harmonic[o] != harmonic_before[o])
-    {
+    let harmonic = harmonic_terms(&mode.response);
+    if [V1, V2, W].iter().any(|&o| harmonic[o] != e.harmonic[o]) {
         return false;
     }
+    e.harmonic = harmonic;
     mode.scan = scan(&e.lambda[..d], params, omega);
     mode.coordinates = coordinates;
     mode.refresh_harmonic(&harmonic);

@@ -83,8 +83,8 @@ pub(crate) struct Mode {
     pub(crate) eigen: Option<Box<Eigen>>,
 }
 
-/// What a mode built by `linear::build` keeps of its eigen-decomposition for `linear::rebuild`: the
-/// parts that do not depend on ω, and the parameters they came from.
+/// What a mode built by `linear::build` keeps of its eigen-decomposition for
+/// `linear::rebuild`: the parts that do not depend on ω, and the parameters they came from.
 #[derive(Debug, Clone)]
 pub(crate) struct Eigen {
     /// The parameters the kept numbers came from, to the bit: the mode's matrix, its outputs'
@@ -100,6 +100,9 @@ pub(crate) struct Eigen {
     pub(crate) lam: [usize; 3],
     pub(crate) n_iw: usize,
     pub(crate) n_zero: usize,
+    /// The terms each output's harmonic response was nonzero on at the ω the mode was last
+    /// built for ([`harmonic_terms`]), for the next rebuild to compare against.
+    pub(crate) harmonic: [u64; OUTPUTS],
 }
 
 /// A mode's responses where they are not zero, in the orders its pieces read them: built
@@ -187,6 +190,17 @@ impl std::ops::IndexMut<(usize, usize)> for Response {
     }
 }
 
+/// For each output, the terms its response to the harmonic source is nonzero on, as bits.
+pub(crate) fn harmonic_terms(response: &Response) -> [u64; OUTPUTS] {
+    let mut bits = [0u64; OUTPUTS];
+    for (o, bits) in bits.iter_mut().enumerate() {
+        for (t, c) in response[(o, HARM)].iter().enumerate() {
+            *bits |= u64::from(*c != ZERO) << t;
+        }
+    }
+    bits
+}
+
 /// The terms of [`Mode::half`] from the index of each term's conjugate.
 ///
 /// Why it holds to rounding: the response of a real output (or of one to a real source) has
@@ -271,8 +285,8 @@ pub(crate) fn quadratic_terms(
 impl Mode {
     /// The mode made ready for its pieces, once its responses are final (the engaged mode of
     /// λ = 0 copies w's response over the free mode's after it is built): whether the
-    /// switching function's response is ±w's exactly ([`Mode::switch_of_w`]), and the list
-    /// of what a piece's start computes ([`Restart`]).
+    /// switching function's response is ±w's exactly ([`Mode::switch_of_w`]), the list of
+    /// what a piece's start computes ([`Restart`]), and the sensitivity lists.
     pub(crate) fn prepared(mut self) -> Self {
         self.restart_lists();
         self.sensitivity_lists();
@@ -327,7 +341,7 @@ impl Mode {
 
     /// The restart list of a mode whose responses changed in the harmonic source's slot only
     /// (`linear::rebuild`), `harmonic` the terms that slot's are nonzero on now (as
-    /// [`Mode::harmonic_terms`] gives them): where the list keeps the same entries (the
+    /// [`harmonic_terms`] gives them): where the list keeps the same entries (the
     /// switching function as much ±w's as before, and every entry that is there for its
     /// harmonic coefficient alone still has one, and no other coefficient has gained one),
     /// each entry's harmonic coefficient is taken again, in place; else the lists are made
@@ -370,17 +384,6 @@ impl Mode {
                     .all(|(g, w)| *g == *w * s)
             })
         })
-    }
-
-    /// For each output, the terms its response to the harmonic source is nonzero on, as bits.
-    pub(crate) fn harmonic_terms(&self) -> [u64; OUTPUTS] {
-        let mut bits = [0u64; OUTPUTS];
-        for (o, bits) in bits.iter_mut().enumerate() {
-            for (t, c) in self.response[(o, HARM)].iter().enumerate() {
-                *bits |= u64::from(*c != ZERO) << t;
-            }
-        }
-        bits
     }
 
     /// The lists `Piece::sensitivity` reads: the responses to the coordinates, which do not
