@@ -182,8 +182,9 @@ export class Engine {
     const steps = (x) => Math.round(x).toLocaleString('en');
     const periods = s.periodsAuto ? '' : ', and so do fewer periods N';
     if (s.method === 'exact') {
-      // The exact method has no time step: its budget counts evaluations of the exact motion.
-      return `this needs about ${steps(e.needed)} evaluations of the exact motion, over the page's budget of ${steps(e.budget)}: more friction (larger h₁, h₂) settles the motion in fewer periods${periods}`;
+      // The exact method has no time step: its budget counts evaluations of the exact motion,
+      // and a period's search for switches samples mass 1's oscillation, fast where n₁ ≫ ω.
+      return `this needs about ${steps(e.needed)} evaluations of the exact motion, over the page's budget of ${steps(e.budget)}: more friction (larger h₁, h₂) settles the motion in fewer periods${periods}, and a higher ω or a softer spring (smaller n₁) needs fewer evaluations in each`;
     }
     const advice = s.dtAuto
       ? 'the automatic time step stays under the chatter bound 2/(λ(1 + 1/μ) + h₁ + h₂/μ), so a smaller λ, a larger μ or a higher ω needs fewer (the ideal clutch model has no such bound)'

@@ -130,6 +130,70 @@ fn requests_over_the_step_budget_are_refused_before_running() {
     ));
 }
 
+/// The exact method takes no time step, but its switch search samples mass 1's oscillation
+/// through each period: a stiff spring against a slow load (n1 = 3e4, ω = 0.003) is some 1.3e8
+/// evaluations a period. The budget counts them, so such a request is refused before it runs,
+/// as Newmark's is for its steps, rather than run for seconds (it took 7.5 s, and a history
+/// 11 s, when only the grid's one step a period was counted).
+#[test]
+fn the_exact_method_is_held_to_the_budget_by_its_evaluations() {
+    let stiff = Params { n1: 3e4, ..paper() };
+    let exact = Settings {
+        method: Method::Exact,
+        ..Settings::default()
+    };
+    let refused = |r: Result<f64, Error>, budget: u64, at_least: f64| match r {
+        Err(Error::StepBudget { needed, budget: b }) => {
+            assert_eq!(b, budget);
+            assert!(needed >= at_least, "needed {needed:e}");
+        }
+        other => panic!("expected a budget error, got {other:?}"),
+    };
+    let budget = exact.max_steps;
+    for model in [Model::Penalty, Model::Clutch] {
+        let s = Settings { model, ..exact };
+        refused(
+            characteristics(&stiff, 0.003, &s).map(|c| c.mean_v2),
+            budget,
+            1e8,
+        );
+        refused(
+            sweep_omegas(&stiff, &[1.0, 0.003], &s).map(|w| w.mean_v2[0]),
+            budget,
+            1e8,
+        );
+        refused(
+            history(&stiff, 0.003, &s, 2000.0, 500).map(|h| h.t[0]),
+            budget,
+            1e8,
+        );
+        // At ω = 0.1 a period is some 3.8e6 evaluations: within the default budget, over a
+        // smaller one, and over it for a fixed number of periods that the default holds once.
+        let small = Settings {
+            max_steps: 3_000_000,
+            ..s
+        };
+        refused(
+            characteristics(&stiff, 0.1, &small).map(|c| c.mean_v2),
+            3_000_000,
+            3.7e6,
+        );
+        let periods = Settings {
+            periods: Some(20),
+            ..s
+        };
+        refused(
+            characteristics(&stiff, 0.1, &periods).map(|c| c.mean_v2),
+            budget,
+            7e7,
+        );
+        let c = characteristics(&stiff, 0.1, &s).expect("one period is within the budget");
+        assert!(c.steps <= budget + 4_000_000, "{} evaluations", c.steps);
+        // The paper's drive is far inside it.
+        assert!(characteristics(&paper(), 0.003, &s).is_ok());
+    }
+}
+
 #[test]
 fn reversed_sweep_range_is_refused() {
     let g = Grid {

@@ -59,6 +59,7 @@ test('a refusal keeps the engine\'s message; a step budget\'s names what the pag
   assert.match(auto, /choose the exact integrator, which takes no time steps/);
   const exact = engine.refusalOf(budget, { ...DEFAULTS, method: 'exact' });
   assert.match(exact, /123,000,000 evaluations of the exact motion/);
+  assert.match(exact, /a higher ω or a softer spring \(smaller n₁\) needs fewer evaluations/);
   assert.doesNotMatch(exact, /time step|chatter/);
 });
 

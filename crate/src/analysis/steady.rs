@@ -80,12 +80,15 @@ pub(crate) fn solve<I: Integrator>(
 ) -> Result<(Characteristics, I::State), Error> {
     let (params, omega) = (integrator.params(), integrator.omega());
     let n = integrator.steps_per_period();
-    let budget_periods = (settings.max_steps / n.max(1)).min(u64::from(u32::MAX)) as u32;
+    // The budget counts work: Newmark's steps, the exact method's evaluations (whose scan a
+    // stiff spring against a slow load makes millions a period, on one step of its grid).
+    let work = (integrator.work_per_period().ceil() as u64).max(1);
+    let budget_periods = (settings.max_steps / work).min(u64::from(u32::MAX)) as u32;
     let max_periods = match settings.periods {
         Some(p) => {
-            if u64::from(p) * n > settings.max_steps {
+            if u64::from(p).saturating_mul(work) > settings.max_steps {
                 return Err(Error::StepBudget {
-                    needed: p as f64 * n as f64,
+                    needed: p as f64 * work as f64,
                     budget: settings.max_steps,
                 });
             }
@@ -95,7 +98,7 @@ pub(crate) fn solve<I: Integrator>(
     };
     if max_periods == 0 {
         return Err(Error::StepBudget {
-            needed: n as f64,
+            needed: work as f64,
             budget: settings.max_steps,
         });
     }

@@ -77,6 +77,9 @@ pub(crate) struct Exact {
     dt: f64,
     /// The free mode and the coupled one (penalty engaged, or clutch locked).
     modes: [Mode; 2],
+    /// The switch search's samples in a period: most of a period's work where mass 1's
+    /// oscillation is fast against the load's (n1 ≫ ω), and what the step budget is held to.
+    samples: f64,
 }
 
 /// The period map's Jacobian on (u1, v1, v2), accumulated over a period, and for the penalty
@@ -169,7 +172,8 @@ impl Exact {
         let free = modes::free(params, omega, old_free)?;
         // The switch search samples every `scan` of a period: at an ω so small that a period
         // needs more samples than Newmark may take steps (2π/ω overflows at ω ≈ 1e-308), one
-        // period would never end, and the step budget is only checked between periods.
+        // period would never end. (The step budget, checked between periods, is held to the
+        // samples by `work_per_period`.)
         let samples = (period / free.scan.min(coupled.scan)).ceil();
         if samples.is_nan() || samples > MAX_STEPS_PER_PERIOD {
             return Err(Error::StepBudget {
@@ -183,6 +187,7 @@ impl Exact {
             steps,
             dt: period / steps as f64,
             modes: [free, coupled],
+            samples,
         })
     }
 
@@ -361,6 +366,11 @@ impl Integrator for Exact {
 
     fn steps_per_period(&self) -> u64 {
         self.steps
+    }
+
+    fn work_per_period(&self) -> f64 {
+        // Each step of the grid is at least one evaluation, each sample of the scan one more.
+        self.samples + self.steps as f64
     }
 
     fn dt(&self) -> f64 {

@@ -81,6 +81,13 @@ pub(crate) trait Integrator {
     /// The largest time step at which the coupling does not chatter (infinite where it cannot).
     fn chatter_bound(&self) -> f64;
 
+    /// The work one period takes, in the units the step budget counts (`Integrals::steps`):
+    /// its steps for a time-stepping integrator, an estimate of its evaluations of the motion
+    /// for the exact one. A request is refused where this alone is over the budget.
+    fn work_per_period(&self) -> f64 {
+        self.steps_per_period() as f64
+    }
+
     /// The integration time step, or `None` for an integrator that takes none (the exact one,
     /// whose grid only says where states are reported).
     fn time_step(&self) -> Option<f64> {

@@ -63,7 +63,8 @@ pub enum Error {
     /// The request needs more integration steps than the budget allows.
     #[error(
         "the request needs about {needed} integration steps, over the budget of {budget}; \
-         use a larger time step, fewer periods or fewer ω points"
+         use a larger time step, fewer periods or fewer ω points (with the exact method, whose \
+         steps are evaluations of the motion: a higher ω or a smaller n1)"
     )]
     StepBudget {
         /// Steps the request would take (an estimate where the run was not started).
