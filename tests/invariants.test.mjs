@@ -69,7 +69,7 @@ test('JavaScript owns the render loop: no Rust code schedules frames or timers',
       assert.ok(!src.includes(api), `${p} uses ${api}`);
     }
   }
-  assert.match(read('www/main.js'), /requestAnimationFrame\(/);
+  assert.match(read('www/render.js'), /requestAnimationFrame\(/);
 });
 
 test('wasm-bindgen is pinned with "=" to the version in Cargo.lock', () => {

@@ -4,7 +4,26 @@
  */
 import { SweepPool, FIELDS } from './sweep-pool.js';
 import { MAP_FIELDS } from './map-grid.js';
-import { MAIN_THREAD_STEPS } from './defs.js';
+import { MAIN_THREAD_STEPS, COARSE_POINTS } from './defs.js';
+import { settingsOf, paramsOf, encodeHash } from './state.js';
+import { curveRuns, namesOf } from './runs.js';
+
+/** What the curves of state `s` are: the request for `Curves.start`, one sweep per run of curveRuns. */
+export function curvesRequest(s) {
+  const runs = curveRuns(s).filter(Boolean);
+  const settings = runs.map((run) => settingsOf(s, { mainThread: false, run }));
+  return {
+    params: paramsOf(s),
+    settings,
+    min: s['omega-min'],
+    max: s['omega-max'],
+    points: s['omega-points'],
+    log: s.log,
+    coarse: COARSE_POINTS,
+    // What the curves are of, for their CSV: the state may have moved on when it is saved.
+    label: { hash: encodeHash(s), names: namesOf(runs), runs, m1: s.m1 },
+  };
+}
 
 /** `points` values of ω from `min` to `max`, evenly spaced on a log or a linear scale. */
 export function omegaGrid(min, max, points, log) {
