@@ -1,7 +1,8 @@
 // The integrator (issue 10's page side): the exact method's read-outs equal the native
 // engine's `--method exact`, the choice reaches the read-outs and the URL, the overlay draws
 // both motions, Newmark's error is what the native engine says it is, a stiff λ costs the
-// exact method nothing while Newmark is refused, and the curves say they are exact.
+// exact method nothing while Newmark is refused, a stiff spring's many evaluations are refused
+// by the budget, and the curves say they are exact.
 import { test, expect, open, readouts, readoutsChange, native, exact, expectAgreement, canvasInfo, sweepDone, close, SHOTS } from './helpers.mjs';
 
 /** The full-precision value of a read-out. */
@@ -201,6 +202,31 @@ test('the λ slider reaches 10⁹ (issue 10: λ up to 1e9 at no extra cost): its
   // The penalty model at λ = 10⁹ is the ideal clutch to some 1/λ (1.7e-10 relative).
   const clutch = exact(1, { model: 'clutch' });
   expect(Math.abs(stiff.mean_v2 - clutch.mean_v2) / clutch.mean_v2).toBeLessThan(1e-8);
+});
+
+test('a stiff spring against a slow load: the exact integrator refuses it with the evaluations it needs, and the page goes on', async ({ page }) => {
+  // n₁ = 30000 at ω = 0.1: mass 1 rings some 3.8e6 times a period of the load, and the switch
+  // search samples each ring. The budget counts those samples: this was taken after seconds
+  // with the main thread blocked (a history of 2.3e7 evaluations), and is now refused.
+  await open(page, '#method=exact&omega=0.1');
+  await expect(page.locator('#param-method')).toHaveValue('exact');
+  const before = await readouts(page);
+  const field = page.locator('#param-n1');
+  await field.fill('30000');
+  await field.press('Enter');
+  const message = page.locator('#msg-n1');
+  await expect(message).toContainText('30000 is not applied');
+  await expect(message).toContainText("evaluations of the exact motion, over the page's budget of 5,000,000");
+  await expect(message).toContainText('a softer spring (smaller n₁)');
+  // The typed value stays to be corrected, marked invalid; the value in effect is kept.
+  await expect(message).toContainText('Still using 1');
+  await expect(field).toHaveAttribute('aria-invalid', 'true');
+  expect(await readouts(page)).toEqual(before);
+  // The page goes on: the next value is computed as the native engine computes it.
+  await field.fill('2');
+  await field.press('Enter');
+  await readoutsChange(page, before);
+  expectAgreement(await readouts(page), exact(0.1, { n1: 2 }));
 });
 
 test('the curves are computed exactly by default and say so', async ({ page }) => {
