@@ -1,6 +1,7 @@
 //! Tests of the modes as pieces evaluate them: the fast construction (eigen-decomposition)
 //! and the robust one (divided differences) give the same motion, every mode solves its
-//! equations of motion, and the power integrals ∫σᵏe^{zσ} agree across their three ways.
+//! equations of motion, the power integrals ∫σᵏe^{zσ} agree across their three ways, and the
+//! switch search finds a grazing contact far shorter than its step.
 
 use super::super::modes::{engaged, engaged_robust, free, free_robust, locked, locked_robust};
 use super::*;
@@ -256,4 +257,131 @@ fn power_integrals_agree_across_their_three_ways() {
     }
     // σ² over [0, 3]: 9.
     assert!((gauss_legendre(2, C64::new(0.0, 0.0), 3.0).re - 9.0).abs() < 1e-13);
+}
+
+/// By brute force, the first σ in (0, `until`] where the switching function turns negative:
+/// sampled a thousand times as often as the scan, a sign change bisected to rounding, and a
+/// dip between two samples taken from its minimum (the slope's sign change, bisected).
+fn dense_first_crossing(piece: &Piece, until: f64) -> Option<f64> {
+    let bisect = |mut a: f64, mut b: f64, past: &dyn Fn(f64) -> bool| loop {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            return b;
+        }
+        if past(m) {
+            b = m;
+        } else {
+            a = m;
+        }
+    };
+    let negative = |s: f64| piece.switching(s).0 < 0.0;
+    let n = (1000.0 * until / piece.mode.scan).ceil() as usize;
+    let h = until / n as f64;
+    let (mut a, mut slope_a) = (0.0, piece.switching(0.0).1);
+    for i in 1..=n {
+        let b = i as f64 * h;
+        let (g_b, slope_b) = piece.switching(b);
+        if g_b < 0.0 {
+            return Some(bisect(a, b, &negative));
+        }
+        if slope_a < 0.0 && slope_b > 0.0 {
+            let low = bisect(a, b, &|s| piece.switching(s).1 > 0.0);
+            if negative(low) {
+                return Some(bisect(a, low, &negative));
+            }
+        }
+        (a, slope_a) = (b, slope_b);
+    }
+    None
+}
+
+/// The warning: a relative velocity that leaves zero and comes back within one
+/// sampling interval. Mass 2 starts free at v2 = c with mass 1 at rest; mass 1's oscillation
+/// nears v2 and, at one c*, just touches it (found from g(σ; c) = g(σ; 0) + c·e^{−h2σ/μ},
+/// v2's own decay). Just below c* the relative velocity rises above zero for a moment (at the
+/// shallowest, for less than a thousandth of the scan's step): the search must find the dip
+/// where the dense search does, and just above c* find nothing. Without the scan's look at the
+/// minimum between two samples, the dips of depth 1e-6 and less are missed.
+#[test]
+fn a_dip_far_shorter_than_the_scan_step_is_found_where_a_dense_search_finds_it() {
+    let mut sets = vec![("paper", paper())];
+    sets.extend(crate::known::sensible().into_iter().take(2));
+    let mut dips = 0;
+    for (name, p) in sets {
+        for omega in [0.3, 1.0, 2.0] {
+            let mode = free(&p, omega, None).unwrap();
+            let rate = p.h2 / p.mu;
+            let until = 3.0 * std::f64::consts::TAU / p.n1.max(omega);
+            let at_rest = Piece::new(&mode, 0.0, [0.0, 0.0, 0.0, 0.0], omega);
+            // c* = max over σ of −g(σ; 0)·e^{kσ}: on a fine grid, then golden-section search.
+            let need = |s: f64| -at_rest.switching(s).0 * (rate * s).exp();
+            let n = 20_000;
+            let best = (1..=n)
+                .map(|i| until * i as f64 / n as f64)
+                .max_by(|x, y| need(*x).total_cmp(&need(*y)))
+                .unwrap();
+            if best > until * (1.0 - 1e-3) {
+                // Mass 2's decay outpaces the swing: v2 is outrun first past the stretch.
+                continue;
+            }
+            let (mut lo, mut hi) = (best - until / n as f64, best + until / n as f64);
+            let phi = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..80 {
+                let (x1, x2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
+                if need(x1) > need(x2) {
+                    hi = x2;
+                } else {
+                    lo = x1;
+                }
+            }
+            let c_star = need(0.5 * (lo + hi));
+            assert!(c_star > 0.0, "{name}: mass 1 never outruns v2 = 0");
+            for depth in [1e-3, 1e-6, 1e-9] {
+                let c = c_star * (1.0 - depth);
+                let piece = Piece::new(&mode, 0.0, [0.0, 0.0, 0.0, c], omega);
+                let reference = dense_first_crossing(&piece, until)
+                    .unwrap_or_else(|| panic!("{name}, ω = {omega}: no dip at depth {depth}"));
+                let mut work = 0;
+                let found = piece.first_crossing(until, &mut work).map(|r| r.sigma);
+                let found = found.unwrap_or_else(|| {
+                    panic!(
+                        "{name}, ω = {omega}, depth {depth}: the dip at σ = {reference} was missed"
+                    )
+                });
+                // Where the dip is deep enough for its slope to fix the root, to rounding;
+                // where it is shallowest, within the dip (its width is some 1e-4).
+                let tolerance = if depth >= 1e-6 { 1e-12 } else { 1e-8 };
+                assert!(
+                    (found - reference).abs() <= tolerance * reference,
+                    "{name}, ω = {omega}, depth {depth}: found {found}, dense {reference}"
+                );
+                // At the root to rounding: the relative velocity there is zero but for the
+                // rounding of velocities of size c.
+                let g = piece.switching(found).0;
+                assert!(
+                    g.abs() <= 1e-14 * c,
+                    "{name}, ω = {omega}, depth {depth}: g = {g:e}"
+                );
+                if depth == 1e-9 {
+                    // The shallowest dip is over a thousandth of a scan step after it began.
+                    assert!(
+                        piece.switching(found + 1e-3 * mode.scan).0 > 0.0,
+                        "{name}: a long dip"
+                    );
+                }
+                dips += 1;
+                let above = Piece::new(&mode, 0.0, [0.0, 0.0, 0.0, c_star * (1.0 + depth)], omega);
+                assert_eq!(
+                    dense_first_crossing(&above, until),
+                    None,
+                    "{name}: c* too low"
+                );
+                assert!(
+                    above.first_crossing(until, &mut work).is_none(),
+                    "{name}, ω = {omega}, depth {depth}: a dip that stays positive was taken"
+                );
+            }
+        }
+    }
+    assert!(dips >= 18, "only {dips} dips were tried");
 }
