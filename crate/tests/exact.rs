@@ -1,6 +1,7 @@
 //! The exact integrator's promises beyond agreeing with the independent reference
-//! (`exact_reference.rs`): Newmark converges to it at second order, the penalty model converges
-//! to the exact clutch as 1/λ, a stiff λ costs it nothing more, degenerate parameters that
+//! (`exact_reference.rs`): Newmark converges to it at second order (each characteristic, both
+//! models), the penalty model converges to the exact clutch as 1/λ, a stiff λ costs it no more
+//! than λ = 100 at the same μ but for a Newton period, degenerate parameters that
 //! confluent exponents make awkward are solved all the same, its histories follow the same
 //! motion as Newmark's, and a sweep, which rebuilds each ω's modes from the last ω's, gives
 //! each point's answer as it is computed alone.
@@ -20,8 +21,9 @@ fn exact(p: &Params, omega: f64, model: Model) -> Characteristics {
     characteristics(p, omega, &s).unwrap()
 }
 
-fn newmark(p: &Params, omega: f64, steps: u64) -> Characteristics {
+fn newmark(p: &Params, omega: f64, steps: u64, model: Model) -> Characteristics {
     let s = Settings {
+        model,
         dt: Some(2.0 * std::f64::consts::PI / omega / steps as f64),
         tolerance: 1e-12,
         ..Settings::default()
@@ -29,24 +31,44 @@ fn newmark(p: &Params, omega: f64, steps: u64) -> Characteristics {
     characteristics(p, omega, &s).unwrap()
 }
 
+/// Newmark's error against the exact answer falls fourfold as the step halves, for each of
+/// the characteristics and both models (measured 2 ± 0.035 at 500–4000 steps a period).
 #[test]
 fn newmark_converges_to_the_exact_answer_at_second_order() {
-    for omega in [0.5, 1.0, 3.0] {
-        let truth = exact(&paper(), omega, Model::Penalty);
-        let errors: Vec<f64> = [500u64, 1000, 2000, 4000]
-            .iter()
-            .map(|&n| (newmark(&paper(), omega, n).a_v / truth.a_v - 1.0).abs())
-            .collect();
-        for w in errors.windows(2) {
-            let order = (w[0] / w[1]).log2();
-            assert!(
-                (order - 2.0).abs() < 0.25,
-                "ω = {omega}: errors {errors:?}, order {order}"
-            );
+    type Read = fn(&Characteristics) -> f64;
+    let reads: [(&str, Read); 3] = [
+        ("A_v", |c| c.a_v),
+        ("mean v2", |c| c.mean_v2),
+        ("η", |c| c.eta),
+    ];
+    for model in [Model::Penalty, Model::Clutch] {
+        for omega in [0.5, 1.0, 3.0] {
+            let truth = exact(&paper(), omega, model);
+            let runs: Vec<Characteristics> = [500u64, 1000, 2000, 4000]
+                .iter()
+                .map(|&n| newmark(&paper(), omega, n, model))
+                .collect();
+            for (name, read) in reads {
+                let errors: Vec<f64> = runs
+                    .iter()
+                    .map(|c| (read(c) / read(&truth) - 1.0).abs())
+                    .collect();
+                for w in errors.windows(2) {
+                    let order = (w[0] / w[1]).log2();
+                    assert!(
+                        (order - 2.0).abs() < 0.1,
+                        "{model:?}, ω = {omega}, {name}: errors {errors:?}, order {order}"
+                    );
+                }
+            }
+            // The default step is within the accuracy target of the truth.
+            let default = Settings {
+                model,
+                ..Settings::default()
+            };
+            let default = characteristics(&paper(), omega, &default).unwrap();
+            assert!((default.eta / truth.eta - 1.0).abs() < 1e-4);
         }
-        // The default step is within the accuracy target of the truth.
-        let default = characteristics(&paper(), omega, &Settings::default()).unwrap();
-        assert!((default.eta / truth.eta - 1.0).abs() < 1e-4);
     }
 }
 
@@ -66,27 +88,31 @@ fn the_penalty_model_tends_to_the_exact_clutch_as_one_over_lambda() {
     }
 }
 
+/// λ from 1e4 to 1e9 costs the exact method what λ = 100 does at the same μ, but for a
+/// Newton period more at a few ω (measured: at most 1.24 times the evaluations).
 #[test]
 fn a_stiff_coupling_costs_the_exact_method_no_more() {
-    for omega in [0.3, 1.0, 3.0] {
-        let soft = exact(&paper(), omega, Model::Penalty);
-        for lambda in [1e4, 1e6, 1e9] {
-            let p = Params {
-                lambda,
-                mu: 0.1,
-                ..paper()
-            };
-            let stiff = exact(&p, omega, Model::Penalty);
-            assert!(
-                stiff.converged && stiff.energy_residual.abs() < 1e-12,
-                "λ = {lambda}: {stiff:?}"
-            );
-            assert!(
-                stiff.steps <= 3 * soft.steps,
-                "λ = {lambda}, ω = {omega}: {} vs {} evaluations",
-                stiff.steps,
-                soft.steps
-            );
+    for mu in [0.1, 2.0] {
+        for omega in [0.3, 1.0, 3.0] {
+            let soft = exact(&Params { mu, ..paper() }, omega, Model::Penalty);
+            for lambda in [1e4, 1e6, 1e9] {
+                let p = Params {
+                    lambda,
+                    mu,
+                    ..paper()
+                };
+                let stiff = exact(&p, omega, Model::Penalty);
+                assert!(
+                    stiff.converged && stiff.energy_residual.abs() < 1e-12,
+                    "λ = {lambda}: {stiff:?}"
+                );
+                assert!(
+                    stiff.steps as f64 <= 1.3 * soft.steps as f64,
+                    "μ = {mu}, λ = {lambda}, ω = {omega}: {} vs {} evaluations",
+                    stiff.steps,
+                    soft.steps
+                );
+            }
         }
     }
     // Newmark refuses the same request: its chatter bound asks for too many steps.
