@@ -10,7 +10,8 @@ The steady (periodic) motion of the paper's model, eqs. (1)-(7), for two couplin
 * clutch (lam -> oo): free mode (s = 0) while v1 < v2; when v1 catches up with v2 the masses
   lock and move as one body of mass 1+mu; they stay locked while the contact force on mass 2,
   N = mu v' + h2 v - f2, is >= 0 and separate where it turns negative.  As in the engine
-  (crate/src/clutch.rs) an initial state with v1 > v2 locks at once, conserving momentum.
+  (crate/src/integrators/clutch.rs) an initial state with v1 > v2 locks at once, conserving
+  momentum.
 
 and, over one period T = 2 pi / w of it, mean_v2 = (u2(T) - u2(0))/T, A_n = f2 (u2(T) - u2(0)),
 A_v = a * int_T v1 sin(wt) dt, eta = A_n/A_v, and the energy residual
@@ -18,8 +19,12 @@ A_v = a * int_T v1 sin(wt) dt, eta = A_n/A_v, and the energy residual
 
 How it differs from the Rust engine
 -----------------------------------
-The engine integrates with Newmark's average-acceleration rule (and its exact integrator uses an
-augmented-state matrix exponential).  This script uses neither.  Within each mode the equations
+The engine integrates with Newmark's average-acceleration rule, and its exact integrator
+(crate/src/integrators/exact*) writes each mode in closed form too, in double precision (an
+eigen-decomposition, or divided differences where exponents come close), finds the switches by
+sampling with the exact slope, and the orbit by Newton with the exact Jacobian.  This script
+shares that idea but none of the code, and differs in precision, in how it finds the switches
+(certified isolation, below) and the orbit, and in how it integrates.  Within each mode the equations
 are linear with constant coefficients and harmonic forcing, x' = A x + b sin(wt) + c, so each
 smooth piece is written IN CLOSED FORM as a finite exponential sum
     x(t0 + tau) = Re sum_m C_m exp(beta_m tau),  beta in {eig(A), +i w, -i w, 0},
