@@ -1,10 +1,10 @@
 //! The exact integrator's promises beyond agreeing with the independent reference
 //! (`exact_reference.rs`): Newmark converges to it at second order (each characteristic, both
 //! models), the penalty model converges to the exact clutch as 1/λ, a stiff λ costs it no more
-//! than λ = 100 at the same μ but for a Newton period, degenerate parameters that
-//! confluent exponents make awkward are solved all the same, its histories follow the same
-//! motion as Newmark's, and a sweep, which rebuilds each ω's modes from the last ω's, gives
-//! each point's answer as it is computed alone.
+//! than λ = 100 at the same μ but for a Newton period, degenerate parameters that confluent
+//! exponents make awkward are solved all the same, its histories follow the same motion as
+//! Newmark's and are one motion at any sampling, and a sweep, which rebuilds each ω's modes
+//! from the last ω's, gives each point's answer as it is computed alone.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::{degenerate, paper, sensible};
@@ -160,6 +160,62 @@ fn degenerate_parameters_are_solved_to_the_same_standard() {
                     "{name}, {model:?}: {what} {a} exact, {b} Newmark"
                 );
             }
+        }
+    }
+}
+
+/// An exact history is one motion however finely it is sampled: the switches are located on
+/// the motion itself, not on the samples' grid, so a history of 40 samples and one of 2,000
+/// agree where their samples coincide, to rounding (where a grid-bound switch would be off by
+/// a fraction of the coarse interval, some 1e-2 of the motion).
+#[test]
+fn an_exact_history_is_the_same_motion_at_any_sampling() {
+    for model in [Model::Penalty, Model::Clutch] {
+        for (name, p) in sensible().into_iter().take(3).chain([("paper", paper())]) {
+            let s = Settings {
+                model,
+                method: Method::Exact,
+                ..Settings::default()
+            };
+            let omega = 1.3;
+            let t_end = 4.0 * std::f64::consts::TAU / omega;
+            let coarse = history(&p, omega, &s, t_end, 40).unwrap();
+            let fine = history(&p, omega, &s, t_end, 2000).unwrap();
+            assert_eq!(coarse.len(), 41, "{name}");
+            assert!(
+                fine.len() > 20 * coarse.len(),
+                "{name}: {} samples",
+                fine.len()
+            );
+            let scale = |x: &[f64]| x.iter().fold(1e-300f64, |m, v| m.max(v.abs()));
+            let mut engaged = 0;
+            for i in 0..coarse.len() {
+                // The fine sample at the coarse one's instant (the grids are nested).
+                let j = fine
+                    .t
+                    .iter()
+                    .position(|&t| (t - coarse.t[i]).abs() <= 1e-13 * t_end)
+                    .unwrap_or_else(|| panic!("{name}: no fine sample at t = {}", coarse.t[i]));
+                for (what, a, b) in [
+                    ("u1", &coarse.u1, &fine.u1),
+                    ("u2", &coarse.u2, &fine.u2),
+                    ("v1", &coarse.v1, &fine.v1),
+                    ("v2", &coarse.v2, &fine.v2),
+                ] {
+                    assert!(
+                        (a[i] - b[j]).abs() <= 1e-12 * scale(b),
+                        "{model:?}, {name}, t = {}: {what} {} at 40 samples, {} at 2000",
+                        coarse.t[i],
+                        a[i],
+                        b[j]
+                    );
+                }
+                engaged += usize::from(coarse.engaged[i]);
+            }
+            assert!(
+                engaged > 0 && engaged < coarse.len(),
+                "{name}: no switching"
+            );
         }
     }
 }
