@@ -39,6 +39,20 @@ pub(crate) struct Piece<'m> {
     /// a period (see `switching_at`), and with each coefficient times the term's exponent ν,
     /// so that the slope costs two real products a term, as the value does.
     switch_terms: Vec<SwitchTerm>,
+    /// Whether the piece starts from a state given to it (`Piece::new`), not at a switch: only
+    /// there can a fast decay start with weight and turn the switching function within the
+    /// scan's first step (see [`Piece::transient`]).
+    fresh: bool,
+}
+
+/// Where the scan stands: its last point and the function's value and slope there, whether
+/// the function has been clearly positive since the start, and its rounding.
+struct Scan {
+    a: f64,
+    g_a: f64,
+    slope_a: f64,
+    armed: bool,
+    noise: f64,
 }
 
 /// One term of the switching function: weight × coefficient c, weight × c·ν, and the term's
@@ -59,8 +73,10 @@ impl<'m> Piece<'m> {
             z: ZERO,
             coefficients: Vec::with_capacity(OUTPUTS * mode.basis.len()),
             switch_terms: Vec::with_capacity(mode.half.len()),
+            fresh: true,
         };
         piece.restart(mode, t0, state, omega);
+        piece.fresh = true;
         piece
     }
 
@@ -114,7 +130,7 @@ impl<'m> Piece<'m> {
                 k,
             }
         }));
-        (self.mode, self.z) = (mode, z);
+        (self.mode, self.z, self.fresh) = (mode, z, false);
     }
 
     /// Output `o`'s coefficients over the mode's basis.
@@ -204,15 +220,16 @@ impl<'m> Piece<'m> {
     /// exponentials there, see [`Crossing`]), or `None`.
     /// The function is sampled every `mode.scan` or closer, with its exact slope; a sign
     /// change brackets a root, and so does a minimum between two samples (found from the
-    /// slope) that dips below zero, so that a short excursion is not missed. `work` counts
-    /// the evaluations.
+    /// slope) that dips below zero, so that a short excursion is not missed. A fresh piece is
+    /// also looked at through its fast decays ([`Piece::transient`]). `work` counts the
+    /// evaluations.
     pub(crate) fn first_crossing(&self, until: f64, work: &mut u64) -> Option<Crossing> {
         let steps = (until / self.mode.scan).ceil().max(1.0);
         let h = until / steps;
         let nodes = self.mode.nodes.len();
         let factors = self.mode.exps(h);
         let mut exps = [C64::new(1.0, 0.0); MAX_NODES];
-        let (g_0, mut slope_a) = self.switching_at(0.0, &exps);
+        let (g_0, slope_0) = self.switching_at(0.0, &exps);
         // Just after a switch the function is zero to rounding, and so may read negative: a
         // crossing counts once the function has been clearly positive, or where it is clearly
         // negative. Otherwise a release, where the relative velocity leaves zero with zero
@@ -222,9 +239,22 @@ impl<'m> Piece<'m> {
                 .iter()
                 .map(|c| c.l1_norm())
                 .sum::<f64>();
-        let mut armed = g_0 > noise;
-        let counts = |g: f64, armed: bool| g < 0.0 && (armed || g < -noise);
-        let (mut a, mut g_a) = (0.0, g_0.max(0.0));
+        let mut scan = Scan {
+            a: 0.0,
+            g_a: g_0.max(0.0),
+            slope_a: slope_0,
+            armed: g_0 > noise,
+            noise,
+        };
+        if self.fresh {
+            for b in self.transient(h, noise).into_iter().flatten() {
+                *work += 1;
+                let (g_b, slope_b) = self.switching(b);
+                if let Some(c) = self.scan_to(&mut scan, b, (g_b, slope_b), work) {
+                    return Some(c);
+                }
+            }
+        }
         for i in 1..=steps as u64 {
             *work += 1;
             // Marching the exponentials keeps the scan cheap; roots are refined by direct
@@ -237,22 +267,83 @@ impl<'m> Piece<'m> {
             } else {
                 i as f64 * h
             };
-            let (g_b, slope_b) = self.switching_at(b, &exps);
-            if counts(g_b, armed) {
-                return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
+            let g = self.switching_at(b, &exps);
+            if let Some(c) = self.scan_to(&mut scan, b, g, work) {
+                return Some(c);
             }
-            if slope_a < 0.0 && slope_b > 0.0 {
-                // A minimum inside: where the slope vanishes, is the function negative?
-                let low = self.slope_root(a, b, work);
-                let g_low = self.switching(low).0;
-                if counts(g_low, armed || g_low.abs() > noise) {
-                    return Some(self.refine(a, low, (g_a, slope_a), (g_low, 0.0), work));
-                }
-            }
-            armed |= g_b > noise;
-            (a, g_a, slope_a) = (b, g_b, slope_b);
         }
         None
+    }
+
+    /// The scan's step from its last point to b, where the function and its slope are `g_b`
+    /// and `slope_b`: the crossing in between if there is one, else the scan moved to b.
+    #[inline]
+    fn scan_to(
+        &self,
+        scan: &mut Scan,
+        b: f64,
+        (g_b, slope_b): (f64, f64),
+        work: &mut u64,
+    ) -> Option<Crossing> {
+        let noise = scan.noise;
+        let counts = |g: f64, armed: bool| g < 0.0 && (armed || g < -noise);
+        let (a, g_a, slope_a) = (scan.a, scan.g_a, scan.slope_a);
+        if counts(g_b, scan.armed) {
+            return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
+        }
+        if slope_a < 0.0 && slope_b > 0.0 {
+            // A minimum inside: where the slope vanishes, is the function negative?
+            let low = self.slope_root(a, b, work);
+            let g_low = self.switching(low).0;
+            if counts(g_low, scan.armed || g_low.abs() > noise) {
+                return Some(self.refine(a, low, (g_a, slope_a), (g_low, 0.0), work));
+            }
+        }
+        scan.armed |= g_b > noise;
+        (scan.a, scan.g_a, scan.slope_a) = (b, g_b, slope_b);
+        None
+    }
+
+    /// The instants inside the scan's first step `h` where a fresh piece's fast decays must be
+    /// looked at: for each real exponent ν with |ν|·h > 4 whose terms carry weight (over a
+    /// thousand times the function's rounding `noise`), 4/|ν| and 40/|ν|, where it has fallen
+    /// to 2 % and to nothing; in increasing order.
+    ///
+    /// Why: the scan's step follows the fastest oscillation, not the fastest decay, and a
+    /// stiff coupling's decay (|ν| = λ(1 + 1/μ)), or a heavily damped mass's, started far from
+    /// its resting value can take the function below zero and back within that step, with a
+    /// slower turn in the same step hiding the minimum from the slopes at its ends (n1 = 0.5,
+    /// h1 = 1.5, λ = 54 and v1 − v2 = 0.9 at the start, engaged: negative over (0.038, 0.15),
+    /// the first sample at 0.84). Between these instants the decay and the slow motion make
+    /// one turn at most. A piece that starts at a switch has no such decay to speak of (it
+    /// starts where the slow motion is), and periods start on the orbit, so the search sees
+    /// these instants almost only where a run starts from its initial conditions.
+    fn transient(&self, h: f64, noise: f64) -> [Option<f64>; 2 * MAX_NODES] {
+        let mut points = [None; 2 * MAX_NODES];
+        let mut n = 0;
+        for node in 0..self.mode.nodes.len() {
+            let nu = self.mode.nodes.get(node);
+            if nu.im != 0.0 || nu.re * h >= -4.0 {
+                continue;
+            }
+            let weight: f64 = self
+                .switch_terms
+                .iter()
+                .filter(|t| t.node == node)
+                .map(|t| t.c.l1_norm())
+                .sum();
+            if weight <= 1e3 * noise {
+                continue;
+            }
+            for p in [4.0 / -nu.re, 40.0 / -nu.re] {
+                if p < h {
+                    points[n] = Some(p);
+                    n += 1;
+                }
+            }
+        }
+        points[..n].sort_by(|x, y| x.partial_cmp(y).unwrap_or(std::cmp::Ordering::Equal));
+        points
     }
 
     /// The root of the switching function in [a, b], where it is `g_a` ≥ 0 at a and `g_b` < 0

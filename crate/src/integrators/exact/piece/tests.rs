@@ -385,3 +385,86 @@ fn a_dip_far_shorter_than_the_scan_step_is_found_where_a_dense_search_finds_it()
     }
     assert!(dips >= 18, "only {dips} dips were tried");
 }
+
+/// A fresh piece's fast decay: from a state far from its resting value (the case of
+/// `Piece::transient`'s doc, engaged with v1 − v2 = 0.9, over forty phases of the load), and
+/// from random states of every kind of mode over the page's ranges, the search finds the
+/// first crossing the dense search finds. (Before the scan looked at the fast decays it
+/// missed the documented case and some 2 in 1,000 of the random ones.)
+#[test]
+fn a_fresh_start_is_searched_through_its_fast_decays() {
+    let mut tried = 0;
+    let mut check = |piece: &Piece, until: f64, what: &dyn Fn() -> String| {
+        let reference = dense_first_crossing(piece, until);
+        let found = piece.first_crossing(until, &mut 0).map(|c| c.sigma);
+        match (reference, found) {
+            (Some(r), Some(f)) => assert!(
+                (r - f).abs() <= 1e-9 * (1.0 + r),
+                "{}: dense {r}, found {f}",
+                what()
+            ),
+            (r, f) => assert_eq!(
+                r.is_some(),
+                f.is_some(),
+                "{}: dense {r:?}, found {f:?}",
+                what()
+            ),
+        }
+        tried += 1;
+        reference
+    };
+    let p = Params {
+        mu: 0.253,
+        h1: 1.47,
+        h2: 0.0164,
+        n1: 0.496,
+        lambda: 53.7,
+        ..paper()
+    };
+    let omega = 0.469;
+    let mode = engaged(&p, omega, None).unwrap();
+    let until = 2.0 * std::f64::consts::TAU / omega.max(p.n1);
+    let mut early = 0;
+    for i in 0..40 {
+        let t0 = i as f64 * std::f64::consts::TAU / omega / 40.0;
+        let piece = Piece::new(&mode, t0, [0.145, 0.0, 0.451, -0.451], omega);
+        let what = || format!("the documented case, t0 = {t0}");
+        if check(&piece, until, &what).is_some_and(|r| r < mode.scan) {
+            early += 1;
+        }
+    }
+    assert!(early > 0, "no start dipped within the scan's first step");
+    // Random starts (a fixed sequence), log-uniform over the page's ranges.
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..300 {
+        let mut log_uniform = |lo: f64, decades: f64| lo * 10f64.powf(decades * uniform());
+        let p = Params {
+            h1: log_uniform(0.1, 2.3),
+            h2: log_uniform(0.01, 3.0),
+            mu: log_uniform(0.1, 2.0),
+            n1: log_uniform(0.1, 1.5),
+            lambda: log_uniform(10.0, 8.0),
+            ..paper()
+        };
+        let omega = log_uniform(0.05, 2.0);
+        let kind = ((3.0 * uniform()) as usize).min(2);
+        let mode = [free, engaged, locked][kind](&p, omega, None).unwrap();
+        let mut centred = || uniform() - 0.5;
+        let (u1, v1, v2) = (centred(), centred(), centred());
+        let start = [u1, 0.0, v1, if kind == 2 { v1 } else { v2 }];
+        let piece = Piece::new(&mode, 10.0 * uniform(), start, omega);
+        if piece.switching(0.0).0 <= 1e-6 {
+            continue;
+        }
+        let until = 2.0 * std::f64::consts::TAU / omega.max(p.n1);
+        let what = || format!("{:?}, {p:?}, ω = {omega}, from {start:?}", mode.kind);
+        check(&piece, until, &what);
+    }
+    assert!(tried > 190, "only {tried} starts were tried");
+}
