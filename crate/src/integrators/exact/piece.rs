@@ -45,16 +45,6 @@ pub(crate) struct Piece<'m> {
     fresh: bool,
 }
 
-/// Where the scan stands: its last point and the function's value and slope there, whether
-/// the function has been clearly positive since the start, and its rounding.
-struct Scan {
-    a: f64,
-    g_a: f64,
-    slope_a: f64,
-    armed: bool,
-    noise: f64,
-}
-
 /// One term of the switching function: weight × coefficient c, weight × c·ν, and the term's
 /// node and power of σ. The weight is 1 or 2, so taking it in first changes no bit.
 #[derive(Debug, Clone, Copy)]
@@ -239,75 +229,56 @@ impl<'m> Piece<'m> {
                 .iter()
                 .map(|c| c.l1_norm())
                 .sum::<f64>();
-        let mut scan = Scan {
-            a: 0.0,
-            g_a: g_0.max(0.0),
-            slope_a: slope_0,
-            armed: g_0 > noise,
-            noise,
+        let mut armed = g_0 > noise;
+        let counts = |g: f64, armed: bool| g < 0.0 && (armed || g < -noise);
+        let (mut a, mut g_a, mut slope_a) = (0.0, g_0.max(0.0), slope_0);
+        // A fresh piece's fast decays are looked at first, at instants of their own inside the
+        // first step (evaluated directly); then the samples every h (marched).
+        let (transient, first) = if self.fresh {
+            self.transient(h, noise)
+        } else {
+            ([0.0; 2 * MAX_NODES], 0)
         };
-        if self.fresh {
-            for b in self.transient(h, noise).into_iter().flatten() {
-                *work += 1;
-                let (g_b, slope_b) = self.switching(b);
-                if let Some(c) = self.scan_to(&mut scan, b, (g_b, slope_b), work) {
-                    return Some(c);
+        for i in 0..first as u64 + steps as u64 {
+            *work += 1;
+            let (b, (g_b, slope_b)) = match transient[..first].get(i as usize) {
+                Some(&b) => (b, self.switching(b)),
+                None => {
+                    // Marching the exponentials keeps the scan cheap; roots are refined by
+                    // direct evaluation, so the marching's rounding never reaches the answer.
+                    for (e, f) in exps[..nodes].iter_mut().zip(&factors) {
+                        *e *= f;
+                    }
+                    let k = i + 1 - first as u64;
+                    let b = if k == steps as u64 {
+                        until
+                    } else {
+                        k as f64 * h
+                    };
+                    (b, self.switching_at(b, &exps))
+                }
+            };
+            if counts(g_b, armed) {
+                return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
+            }
+            if slope_a < 0.0 && slope_b > 0.0 {
+                // A minimum inside: where the slope vanishes, is the function negative?
+                let low = self.slope_root(a, b, work);
+                let g_low = self.switching(low).0;
+                if counts(g_low, armed || g_low.abs() > noise) {
+                    return Some(self.refine(a, low, (g_a, slope_a), (g_low, 0.0), work));
                 }
             }
+            armed |= g_b > noise;
+            (a, g_a, slope_a) = (b, g_b, slope_b);
         }
-        for i in 1..=steps as u64 {
-            *work += 1;
-            // Marching the exponentials keeps the scan cheap; roots are refined by direct
-            // evaluation, so the marching's rounding never reaches the answer.
-            for (e, f) in exps[..nodes].iter_mut().zip(&factors) {
-                *e *= f;
-            }
-            let b = if i == steps as u64 {
-                until
-            } else {
-                i as f64 * h
-            };
-            let g = self.switching_at(b, &exps);
-            if let Some(c) = self.scan_to(&mut scan, b, g, work) {
-                return Some(c);
-            }
-        }
-        None
-    }
-
-    /// The scan's step from its last point to b, where the function and its slope are `g_b`
-    /// and `slope_b`: the crossing in between if there is one, else the scan moved to b.
-    #[inline]
-    fn scan_to(
-        &self,
-        scan: &mut Scan,
-        b: f64,
-        (g_b, slope_b): (f64, f64),
-        work: &mut u64,
-    ) -> Option<Crossing> {
-        let noise = scan.noise;
-        let counts = |g: f64, armed: bool| g < 0.0 && (armed || g < -noise);
-        let (a, g_a, slope_a) = (scan.a, scan.g_a, scan.slope_a);
-        if counts(g_b, scan.armed) {
-            return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
-        }
-        if slope_a < 0.0 && slope_b > 0.0 {
-            // A minimum inside: where the slope vanishes, is the function negative?
-            let low = self.slope_root(a, b, work);
-            let g_low = self.switching(low).0;
-            if counts(g_low, scan.armed || g_low.abs() > noise) {
-                return Some(self.refine(a, low, (g_a, slope_a), (g_low, 0.0), work));
-            }
-        }
-        scan.armed |= g_b > noise;
-        (scan.a, scan.g_a, scan.slope_a) = (b, g_b, slope_b);
         None
     }
 
     /// The instants inside the scan's first step `h` where a fresh piece's fast decays must be
     /// looked at: for each real exponent ν with |ν|·h > 4 whose terms carry weight (over a
     /// thousand times the function's rounding `noise`), 4/|ν| and 40/|ν|, where it has fallen
-    /// to 2 % and to nothing; in increasing order.
+    /// to 2 % and to nothing; in increasing order, with their count.
     ///
     /// Why: the scan's step follows the fastest oscillation, not the fastest decay, and a
     /// stiff coupling's decay (|ν| = λ(1 + 1/μ)), or a heavily damped mass's, started far from
@@ -318,8 +289,8 @@ impl<'m> Piece<'m> {
     /// one turn at most. A piece that starts at a switch has no such decay to speak of (it
     /// starts where the slow motion is), and periods start on the orbit, so the search sees
     /// these instants almost only where a run starts from its initial conditions.
-    fn transient(&self, h: f64, noise: f64) -> [Option<f64>; 2 * MAX_NODES] {
-        let mut points = [None; 2 * MAX_NODES];
+    fn transient(&self, h: f64, noise: f64) -> ([f64; 2 * MAX_NODES], usize) {
+        let mut points = [0.0; 2 * MAX_NODES];
         let mut n = 0;
         for node in 0..self.mode.nodes.len() {
             let nu = self.mode.nodes.get(node);
@@ -337,13 +308,19 @@ impl<'m> Piece<'m> {
             }
             for p in [4.0 / -nu.re, 40.0 / -nu.re] {
                 if p < h {
-                    points[n] = Some(p);
+                    // Kept in order as they come (a handful; a library sort costs the .wasm
+                    // 7.5 KB).
+                    let mut at = n;
+                    while at > 0 && points[at - 1] > p {
+                        points[at] = points[at - 1];
+                        at -= 1;
+                    }
+                    points[at] = p;
                     n += 1;
                 }
             }
         }
-        points[..n].sort_by(|x, y| x.partial_cmp(y).unwrap_or(std::cmp::Ordering::Equal));
-        points
+        (points, n)
     }
 
     /// The root of the switching function in [a, b], where it is `g_a` ≥ 0 at a and `g_b` < 0
