@@ -71,7 +71,7 @@ export const EXPERIMENTS = [
     show: 'w',
     text: [
       'The stiffer the coupling λ, the closer the penalty model comes to a rigid push, but Newmark’s method must keep its time step under the chatter bound, so at λ = 10⁶ and a light mass 2 (μ = 0.1) it would need some 70 million steps, and the page refuses it (choose Newmark under Integrator to see the message).',
-      'The exact integrator takes no time steps: λ = 10⁶ costs it no more evaluations than λ = 100 (the count under “periods”).',
+      'The exact integrator takes no time steps: λ = 10⁶ costs it about as many evaluations as λ = 100 (the count under “periods”).',
       'The penalty model (blue) now lies on the ideal clutch of λ → ∞ (orange), and while mass 1 pushes, du₁/dt − du₂/dt stays at zero.',
     ],
   },
