@@ -214,6 +214,28 @@ impl Builder {
                 }
             }
         }
+        // An output's response to a real source (a coordinate, the constant input) is a real
+        // function, read as one term of each conjugate pair twice and a real exponent's term
+        // by its real part (`Piece::dot`): so a pair's coefficients must be conjugate and a
+        // real term's real. They are, but where a conjugate pair of exponents is close enough
+        // to be expanded about its (real) centre (a spring damped within some 1e-6 of
+        // critical: e[r₁, r₂]) while one of them also stands alone (Putzer's e[r₁]), they are
+        // not, and the reading doubled mass 1's start. Keeping the representation's real
+        // part, which is the output, puts that right, and changes nothing elsewhere but
+        // rounding. (The harmonic source's response is complex: a piece takes its real part.)
+        for o in 0..OUTPUTS {
+            for slot in (0..SOURCES).filter(|&s| s != HARM) {
+                let r = &mut response[(o, slot)];
+                for (t, &u) in conj.iter().enumerate() {
+                    if u == t {
+                        r[t] = C64::new(r[t].re, 0.0);
+                    } else if u > t {
+                        let c = (r[t] + r[u].conj()) * 0.5;
+                        (r[t], r[u]) = (c, c.conj());
+                    }
+                }
+            }
+        }
         let uses = super::super::mode::output_terms(&response, &conj);
         let velocity = uses[V1] | uses[V2] | uses[W];
         let velocity_terms = (0..basis.len())

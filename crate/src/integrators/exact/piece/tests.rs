@@ -121,6 +121,17 @@ fn hard_cases() -> Vec<(&'static str, Params, f64)> {
             },
             0.7,
         ),
+        (
+            "nearly critical from below, slow spring",
+            Params {
+                mu: 1.0,
+                h1: 0.0999999,
+                h2: 0.1,
+                n1: 0.05,
+                ..p
+            },
+            1.0,
+        ),
     ]
 }
 
