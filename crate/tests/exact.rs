@@ -220,6 +220,49 @@ fn an_exact_history_is_the_same_motion_at_any_sampling() {
     }
 }
 
+/// A sparse history's step may hold hundreds of contacts: at ω = 0.023 with n1 = 3.6, a
+/// quarter period (16 samples over four periods) spans some 70 time units of mass 1's ringing.
+/// Every switch in it is taken (a fixed cap of 64 a step ended such steps in the wrong mode:
+/// u2 at 4T was 224.745 at 16 samples against 224.616 at 400).
+#[test]
+fn a_sparse_history_takes_every_switch_in_its_long_steps() {
+    let p = Params {
+        mu: 1.3986631295838927,
+        h1: 0.0013699824993166584,
+        h2: 0.014488413085294922,
+        n1: 3.556604706772059,
+        lambda: 20.786115250339147,
+        initial: vibromotor::Initial {
+            u1: 0.43319145779785306,
+            u2: 0.0,
+            v1: -0.6574149679204457,
+            v2: 0.06854724139217772,
+        },
+        ..paper()
+    };
+    let omega = 0.022566528804024474;
+    let s = Settings {
+        method: Method::Exact,
+        ..Settings::default()
+    };
+    let t_end = 4.0 * std::f64::consts::TAU / omega;
+    let last = |samples| {
+        let h = history(&p, omega, &s, t_end, samples).unwrap();
+        (h.u2[h.len() - 1], h.v1[h.len() - 1])
+    };
+    let (sparse, dense) = (last(16), last(400));
+    assert!(
+        (sparse.0 - dense.0).abs() <= 1e-12 * dense.0.abs(),
+        "u2(4T): {} at 16 samples, {} at 400",
+        sparse.0,
+        dense.0
+    );
+    assert!(
+        (sparse.1 - dense.1).abs() <= 1e-12,
+        "v1(4T): {sparse:?} vs {dense:?}"
+    );
+}
+
 #[test]
 fn exact_histories_follow_newmarks_motion_and_are_sampled_as_asked() {
     for model in [Model::Penalty, Model::Clutch] {

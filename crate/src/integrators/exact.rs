@@ -45,8 +45,11 @@ const FLOOR: f64 = 1e-14;
 /// A change that falls by less than this factor in a period has reached rounding.
 const STALL: f64 = 0.5;
 
-/// The most switches handled within one step of the grid; past that the step ends in its
-/// current mode (only a grazing or chattering contact could ask for more).
+/// The most switches handled within one step of the grid beyond two for each sample of its
+/// scan; past that the step ends in its current mode (only a grazing or chattering contact
+/// could ask for more). Why per sample: a step of a sparse history can span many of mass 1's
+/// oscillations, each with its contact (a quarter period at ω = 0.023 and n1 = 3.6 holds some
+/// 200), and a fixed 64 ended such a step in the wrong mode.
 const MAX_SWITCHES_PER_STEP: usize = 64;
 
 /// A state of the exact integrator: time, displacements, velocities and the coupling mode
@@ -279,7 +282,9 @@ impl Exact {
         // One piece, restarted at each switch (see `Piece::restart`), built in place here
         // rather than moved (it holds a few kilobytes).
         let mut piece = Piece::new(self.mode(s), s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
-        for switches in 0..=MAX_SWITCHES_PER_STEP {
+        let scan = self.modes[0].scan.min(self.modes[1].scan);
+        let max_switches = MAX_SWITCHES_PER_STEP + 2 * (span / scan).ceil().min(1e9) as usize;
+        for switches in 0..=max_switches {
             let left = end - s.t;
             if left <= 0.0 {
                 break;
@@ -289,7 +294,7 @@ impl Exact {
                 piece.restart(mode, s.t, [s.u1, s.u2, s.v1, s.v2], self.omega);
             }
             sums.steps += 1;
-            let root = if switches < MAX_SWITCHES_PER_STEP {
+            let root = if switches < max_switches {
                 piece.first_crossing(left, &mut sums.steps)
             } else {
                 None
