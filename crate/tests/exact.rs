@@ -263,6 +263,46 @@ fn a_sparse_history_takes_every_switch_in_its_long_steps() {
     );
 }
 
+/// A start that locks the clutch at once (v1 > v2: one body, momentum kept) begins its locked
+/// stretch with a contact force at rounding; here the force rises and then turns negative
+/// within the scan's first step. The release is where it turns negative (σ = 0.49), not at the
+/// start's rounding: the root finder, bracketed from the start, took σ = 1e-15 and the clutch
+/// then stayed locked, pulling, for 30 time units (u2 at T 0.08144 in one sample against
+/// 0.0829557 in 4,000 and Newmark's).
+#[test]
+fn a_start_at_rounding_releases_where_the_force_turns_negative() {
+    let p = Params {
+        mu: 35.50224546855156,
+        h1: 0.28696607747190905,
+        h2: 7.954827162111485,
+        n1: 0.5695684688441388,
+        lambda: 2922.3141132201295,
+        initial: vibromotor::Initial {
+            u1: 0.2521586471292643,
+            u2: 0.0,
+            v1: 0.5793036335166708,
+            v2: -0.5259116587828174,
+        },
+        ..paper()
+    };
+    let omega = 0.10263131009587316;
+    let s = Settings {
+        model: Model::Clutch,
+        method: Method::Exact,
+        ..Settings::default()
+    };
+    let t_end = std::f64::consts::TAU / omega;
+    let u2 = |samples| {
+        let h = history(&p, omega, &s, t_end, samples).unwrap();
+        h.u2[h.len() - 1]
+    };
+    let (one, many) = (u2(1), u2(4000));
+    assert!(
+        (one - many).abs() <= 1e-10 * many.abs(),
+        "u2(T): {one} in one sample, {many} in 4000"
+    );
+}
+
 #[test]
 fn exact_histories_follow_newmarks_motion_and_are_sampled_as_asked() {
     for model in [Model::Penalty, Model::Clutch] {

@@ -65,6 +65,14 @@ impl Piece<'_> {
                 }
             };
             if counts(g_b, armed) {
+                if g_a <= noise && slope_a > 0.0 && slope_b < 0.0 {
+                    // From rounding at a (just after a switch, or a start at v1 = v2) the
+                    // function rose and fell below zero before b: its crossing follows the
+                    // rise, not a's rounding, where the root finder would land.
+                    if let Some((x, g_x)) = self.clearly_positive(a, b, noise, work) {
+                        return Some(self.refine(x, b, g_x, (g_b, slope_b), work));
+                    }
+                }
                 return Some(self.refine(a, b, (g_a, slope_a), (g_b, slope_b), work));
             }
             if slope_a < 0.0 && slope_b > 0.0 {
@@ -188,6 +196,37 @@ impl Piece<'_> {
             sigma: b,
             exps: exps_b,
         }
+    }
+
+    /// A point of (a, b) where the switching function is clearly positive (over `noise`),
+    /// with its value and slope, found on the way to its peak, where the slope turns from
+    /// positive at a to negative at b (bisection on the slope's sign); `None` if even the peak
+    /// is at rounding. A rare path: a start at rounding whose function rises and falls within
+    /// one step of the scan.
+    fn clearly_positive(
+        &self,
+        mut a: f64,
+        mut b: f64,
+        noise: f64,
+        work: &mut u64,
+    ) -> Option<(f64, (f64, f64))> {
+        for _ in 0..MAX_ROOT_ITERATIONS {
+            *work += 1;
+            let x = 0.5 * (a + b);
+            if x <= a || x >= b {
+                break;
+            }
+            let (g, slope) = self.switching(x);
+            if g > noise {
+                return Some((x, (g, slope)));
+            }
+            if slope > 0.0 {
+                a = x;
+            } else {
+                b = x;
+            }
+        }
+        None
     }
 
     /// The switching function's slope and curvature at σ.
