@@ -3,8 +3,10 @@
 //! models), the penalty model converges to the exact clutch as 1/λ, a stiff λ costs it no more
 //! than λ = 100 at the same μ but for a Newton period, degenerate parameters that confluent
 //! exponents make awkward are solved all the same, its histories follow the same motion as
-//! Newmark's and are one motion at any sampling, and a sweep, which rebuilds each ω's modes
-//! from the last ω's, gives each point's answer as it is computed alone.
+//! Newmark's and are one motion at any sampling (a sparse one taking every switch of its long
+//! steps, a start at rounding releasing where its force turns negative), and a sweep, which
+//! rebuilds each ω's modes from the last ω's, gives each point's answer as it is computed
+//! alone.
 #![cfg(not(target_arch = "wasm32"))] // Native only: uses threads, processes or proptest.
 
 use vibromotor::known::{degenerate, paper, sensible};
