@@ -108,13 +108,9 @@ impl Task for Sampling {
         check("t_end", self.t_end, 0.0, true)?;
         let dt = integrator.dt();
         let steps = (self.t_end / dt).ceil();
-        // The work, where a step of the grid is more than one (the exact method's scan).
+        // The work: a step of the grid is one (Newmark's) or more (the exact method's scan).
         let per_step = integrator.work_per_period() / integrator.steps_per_period() as f64;
-        let work = if per_step > 1.0 {
-            steps * per_step
-        } else {
-            steps
-        };
+        let work = steps * per_step.max(1.0);
         if work.is_nan() || work > self.max_steps as f64 {
             return Err(Error::StepBudget {
                 needed: work,
